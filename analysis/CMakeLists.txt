@@ -1,0 +1,1 @@
+# Post-processing of campaign stores (jamanalyze) will be built here.

@@ -1,0 +1,87 @@
+/// @file
+/// jambench: throughput of the serial core on a packing (SPEC §6). One JSON line on stdout.
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "io/packing_file.hpp"
+#include "system/simulation.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"jambench: particle-steps per second of the jamcampaign core on a packing"};
+  std::string packing_path;
+  std::int64_t steps = 0;
+  double dt = 2e-8;
+  std::vector<double> rate{-1.0, 0.0, 1.0};
+  double friction = 0.5;
+  double damping = 0.2;
+  double skin = jam::core::SimulationOptions{}.skin;
+  bool no_sort = false;
+  app.add_option("--packing", packing_path, "packing file (format of ../shared/bench/README.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--steps", steps, "number of time steps")->required()->check(CLI::PositiveNumber);
+  app.add_option("--dt", dt, "time step [s]")->check(CLI::PositiveNumber);
+  app.add_option("--rate", rate, "true strain rates E1 E2 E3 [1/s], compression positive")
+      ->expected(3);
+  app.add_option("--mu", friction, "friction coefficient")->check(CLI::NonNegativeNumber);
+  app.add_option("--damping", damping, "damping ratio beta_n = beta_t (0 removes the dashpots)")
+      ->check(CLI::Range(0.0, 0.999));
+  app.add_option("--skin", skin, "neighbour-list skin as a fraction of the diameter")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--no-sort", no_sort, "do not reorder grains along the cell-list bins");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const jam::core::Packing packing = jam::core::read_packing_file(packing_path);
+    jam::core::Material material;
+    material.friction = friction;
+    material.normal_damping = damping;
+    material.tangential_damping = damping;
+    jam::core::SimulationOptions options;
+    options.time_step = dt;
+    options.skin = skin;
+    options.spatial_sort = !no_sort;
+    jam::core::Simulation simulation(
+        jam::core::Particles::at_rest(packing.centres, material),
+        jam::core::PeriodicCell(Eigen::Vector3d::Constant(packing.side)), material, options);
+    simulation.set_strain_rate(Eigen::Vector3d(rate[0], rate[1], rate[2]));
+
+    const auto start = std::chrono::steady_clock::now();
+    simulation.run(steps);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The state after the run, observed at the start of one further (untimed) step.
+    const jam::core::Observation after = simulation.step_observed();
+
+    const auto n = simulation.particles().size();
+    nlohmann::json out;
+    out["N"] = n;
+    out["steps"] = steps;
+    out["dt"] = dt;
+    out["seconds"] = seconds;
+    out["particle_steps_per_second"] = static_cast<double>(n) * static_cast<double>(steps) / seconds;
+    out["contacts_per_particle"] = after.coordination.mean;
+    std::vector<double> stress(9);
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        stress[static_cast<std::size_t>(3 * r + c)] = after.stress(r, c);
+      }
+    }
+    out["stress_pa"] = stress;
+    out["neighbor_builds"] = simulation.neighbors().build_count();
+    out["pairs_per_particle"] =
+        static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(n);
+    out["scene"] = {{"friction", simulation.scene().friction},
+                    {"damped", simulation.scene().damped},
+                    {"uniform", simulation.scene().uniform}};
+    std::cout << out.dump() << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "jambench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,56 @@
+#include "io/packing_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace jam::core {
+
+Packing read_packing_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error(path + ": cannot open packing file");
+  }
+  auto fail = [&](long line, const std::string& what) {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  };
+  std::string text;
+  long line = 0;
+  long count = -1;
+  Packing packing;
+  Eigen::Index filled = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty() || text[0] == '#') {
+      continue;
+    }
+    std::istringstream fields(text);
+    if (count < 0) {
+      if (!(fields >> count >> packing.side) || count <= 0 || !(packing.side > 0.0) ||
+          !std::isfinite(packing.side)) {
+        fail(line, "expected the header \"N L\" with N > 0 and a positive side L in m");
+      }
+      packing.centres.resize(3, count);
+      continue;
+    }
+    if (filled == count) {
+      fail(line, "more than the " + std::to_string(count) + " grains the header announces");
+    }
+    double x = 0, y = 0, z = 0;
+    if (!(fields >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      fail(line, "expected three finite coordinates \"x y z\" in m");
+    }
+    packing.centres.col(filled++) = Eigen::Vector3d(x, y, z);
+  }
+  if (count < 0) {
+    fail(line, "no header \"N L\" found");
+  }
+  if (filled != count) {
+    fail(line, "the header announces " + std::to_string(count) + " grains but the file has " +
+                   std::to_string(filled));
+  }
+  return packing;
+}
+
+}  // namespace jam::core

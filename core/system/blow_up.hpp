@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// Detection of a numerical blow-up: the run stops with a reason instead of producing numbers.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace jam::core {
+
+/// Raised when a run has become numerically meaningless.
+class NumericalBlowUp : public std::runtime_error {
+ public:
+  NumericalBlowUp(const std::string& reason, std::int64_t step)
+      : std::runtime_error("numerical blow-up at step " + std::to_string(step) + ": " + reason),
+        step_(step) {}
+  /// Step at which it was detected.
+  std::int64_t step() const { return step_; }
+
+ private:
+  std::int64_t step_;
+};
+
+/// Limits checked every health_interval steps (and on every observed step).
+struct HealthLimits {
+  std::int64_t interval = 1000;      ///< steps between checks
+  double largest_overlap = 0.1;      ///< max allowed δ/(R_g+R_b)
+  /// Allowed relative growth of kinetic + elastic energy between checks while the cell is not
+  /// deformed and the contact law is unchanged (no work is done on the grains then).
+  double energy_growth = 0.1;
+};
+
+}  // namespace jam::core

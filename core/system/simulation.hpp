@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// One specimen: grains in a periodic cell under the contact law, advanced step by step.
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "cell/periodic_cell.hpp"
+#include "contact/contact_law.hpp"
+#include "contact/scene.hpp"
+#include "io/state.hpp"
+#include "material/material.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "observe/observation.hpp"
+#include "particles/particles.hpp"
+#include "system/blow_up.hpp"
+
+namespace jam::core {
+
+/// How a simulation steps; every field has a default a user need not touch.
+struct SimulationOptions {
+  double time_step = 0.0;       ///< [s]; 0 chooses safety_factor × the stable limit
+  double safety_factor = 0.2;   ///< fraction of the stable limit used when time_step is 0
+  bool force_time_step = false; ///< allow a time_step above the stable limit
+  double skin = 0.05;           ///< neighbour-list skin as a fraction of the largest diameter
+  bool spatial_sort = true;     ///< reorder grains along the cell-list bins at each build
+  HealthLimits health;
+};
+
+/// A specimen advanced by the leapfrog scheme in a periodic cell with a diagonal velocity
+/// gradient. Each step: rebuild the list if due, evaluate contacts at t with velocities at
+/// t−Δt/2, kick and drift, deform the cell. Throws NumericalBlowUp, CellTooSmall.
+class Simulation {
+ public:
+  /// A simulation of the grains in the cell. Throws std::invalid_argument when the material is
+  /// invalid or the time step is above the stable limit (the message gives the limit).
+  Simulation(Particles particles, PeriodicCell cell, Material material,
+             SimulationOptions options = {});
+  /// Restores a saved state; the run continues bit for bit.
+  explicit Simulation(const State& state);
+  /// Everything needed to continue this run.
+  State save() const;
+
+  /// Advances by steps, checking health every options.health.interval steps.
+  void run(std::int64_t steps);
+  /// Advances by one step and returns the observables at its start; checks health.
+  Observation step_observed();
+
+  /// Sets the true strain rate ε̇ [1/s], compression positive, for the following steps.
+  void set_strain_rate(const Eigen::Vector3d& strain_rate);
+  /// Sets μ; switching friction off drops the contact history. Re-checks the time step.
+  void set_friction(double friction);
+  /// Grains, for a protocol that must change them (marks the state as loaded for the energy check).
+  Particles& mutable_particles();
+
+  const Particles& particles() const { return particles_; }
+  const PeriodicCell& cell() const { return cell_; }
+  const Material& material() const { return material_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const Scene& scene() const { return scene_; }
+  /// Time step [s].
+  double time_step() const { return time_step_; }
+  /// Stable limit of the current scene [s] (see critical_time_step).
+  double stable_time_step() const;
+  std::int64_t step_count() const { return step_; }
+  /// Simulated time [s].
+  double time() const { return time_; }
+
+ private:
+  template <bool Observe>
+  void advance(Observation* observation);
+  void check_health(const Observation& observation);
+  void configure_scene();
+  void require_stable_time_step() const;
+
+  Particles particles_;
+  PeriodicCell cell_;
+  Material material_;
+  NeighborList neighbors_;
+  Scene scene_;
+  PairConstants uniform_constants_;
+  double time_step_ = 0.0;
+  bool forced_time_step_ = false;
+  bool spatial_sort_ = true;
+  HealthLimits health_;
+  std::int64_t step_ = 0;
+  double time_ = 0.0;
+  double reference_energy_ = 0.0;
+  bool has_reference_energy_ = false;
+  bool loaded_since_check_ = false;
+  std::int64_t steps_since_check_ = 0;
+};
+
+}  // namespace jam::core

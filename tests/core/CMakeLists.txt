@@ -1,0 +1,10 @@
+# One test binary per core folder, mirroring core/.
+foreach(area material cell neighbor contact integrate observe io system)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(sources)
+    add_executable(test_core_${area} ${sources})
+    target_include_directories(test_core_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(test_core_${area} PRIVATE jam::core GTest::gtest_main)
+    gtest_discover_tests(test_core_${area} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
