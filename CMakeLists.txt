@@ -12,19 +12,28 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+option(JAM_AVX2 "Use AVX2 for the four-lane pair loop (any x86-64 since 2013; same numbers)" ON)
 option(JAM_NATIVE "Optimise for this machine's processor (-march=native)" OFF)
 option(JAM_WERROR "Treat compiler warnings as errors" ON)
 option(JAM_BUILD_TESTS "Build the GoogleTest suite" ON)
 
+# -fno-math-errno lets sqrt compile to one instruction; it changes no result.
 # Floating-point contraction into FMA changes the last bits of every force: keep it off so that
 # the same source gives the same numbers whatever the target flags (SPEC: bit-for-bit campaigns).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-                    -ffp-contract=off)
+                    -ffp-contract=off -fno-math-errno)
 if(JAM_WERROR)
   add_compile_options(-Werror)
 endif()
+# -Wno-psabi: GCC notes that passing 32-byte vectors changes the ABI without AVX; all such
+# functions are inline and internal.
+add_compile_options(-Wno-psabi)
+if(JAM_AVX2 AND NOT JAM_NATIVE)
+  add_compile_options(-mavx2)
+endif()
 if(JAM_NATIVE)
-  add_compile_options(-march=native)
+  # GCC 12 warns inside its own AVX-512 headers when Eigen uses them.
+  add_compile_options(-march=native -Wno-maybe-uninitialized)
 endif()
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_RELWITHDEBINFO}")
 

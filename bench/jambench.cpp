@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
     out["steps"] = steps;
     out["dt"] = dt;
     out["seconds"] = seconds;
-    out["particle_steps_per_second"] = static_cast<double>(n) * static_cast<double>(steps) / seconds;
+    out["particle_steps_per_second"] =
+        static_cast<double>(n) * static_cast<double>(steps) / seconds;
     out["contacts_per_particle"] = after.coordination.mean;
     std::vector<double> stress(9);
     for (int r = 0; r < 3; ++r) {

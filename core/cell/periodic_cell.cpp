@@ -8,8 +8,7 @@ namespace jam::core {
 PeriodicCell::PeriodicCell(const Eigen::Vector3d& lengths)
     : PeriodicCell(lengths, Eigen::Vector3d::Zero()) {}
 
-PeriodicCell::PeriodicCell(const Eigen::Vector3d& reference_lengths,
-                           const Eigen::Vector3d& strain)
+PeriodicCell::PeriodicCell(const Eigen::Vector3d& reference_lengths, const Eigen::Vector3d& strain)
     : reference_lengths_(reference_lengths), strain_(strain) {
   for (int a = 0; a < 3; ++a) {
     if (!(reference_lengths[a] > 0.0) || !std::isfinite(reference_lengths[a])) {

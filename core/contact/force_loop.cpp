@@ -3,14 +3,34 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact/lanes.hpp"
+#include "contact/triple.hpp"
+
 namespace jam::core {
 
 namespace {
 
-using Vec = Eigen::Vector3d;
-using ConstMap = Eigen::Map<const Vec>;
-using Map = Eigen::Map<Vec>;
+using V = Triple<Lanes>;
 
+// Lane l of a vector of four, or the component of grain index[l].
+inline Lanes gather(const double* base, const std::int32_t* index, int component) {
+  return Lanes{base[3 * index[0] + component], base[3 * index[1] + component],
+               base[3 * index[2] + component], base[3 * index[3] + component]};
+}
+inline V gather3(const double* base, const std::int32_t* index) {
+  return {gather(base, index, 0), gather(base, index, 1), gather(base, index, 2)};
+}
+inline V broadcast3(const double* p) {
+  return {broadcast<Lanes>(p[0]), broadcast<Lanes>(p[1]), broadcast<Lanes>(p[2])};
+}
+
+constexpr std::int32_t kRowBlock = 256;
+
+// Two passes over each block of rows. The first walks the list and keeps the pairs that touch (and
+// clears the history of those that do not); the second evaluates the law on the touching pairs four
+// at a time, so every lane does useful work. Per pair the arithmetic is exactly that of the scalar
+// law; forces are accumulated pair by pair in list order, so the result does not depend on the lane
+// width.
 template <bool Friction, bool Damped, bool Uniform, bool Observe>
 void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, ContactSums* sums) {
   const auto n = static_cast<std::int32_t>(p.size());
@@ -26,87 +46,161 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
   const std::int32_t* partner = list.partner().data();
   const ImageCode* image = list.image().data();
 
-  const std::array<Vec, 27> offsets = image_offsets(in.cell.lengths());
-  const Vec gradient = in.cell.velocity_gradient();
+  const std::array<Eigen::Vector3d, 27> offsets = image_offsets(in.cell.lengths());
+  const Eigen::Vector3d g = in.cell.velocity_gradient();
+  const V gradient{broadcast<Lanes>(g[0]), broadcast<Lanes>(g[1]), broadcast<Lanes>(g[2])};
   const bool no_tension = in.material.no_tension;
   const double friction = in.material.friction;
   const double dt = in.time_step;
-  const PairConstants uniform = in.uniform_constants;
+  const PairConstantsOf<Lanes> uniform = broadcast_constants(in.uniform_constants);
   const double uniform_reach = Uniform && n > 0 ? 2.0 * radius[0] : 0.0;
+  const Lanes half = broadcast<Lanes>(0.5), one = broadcast<Lanes>(1.0);
 
   p.force.setZero();
   if constexpr (Friction) {
     p.torque.setZero();
   }
 
-  for (std::int32_t i = 0; i < n; ++i) {
-    const ConstMap xi(position + 3 * i);
-    const ConstMap vi(velocity + 3 * i);
-    const double ri = radius[i];
-    Vec force_i = Vec::Zero();
-    Vec torque_i = Vec::Zero();
-    Vec wi = Vec::Zero();
-    if constexpr (Friction) {
-      wi = ConstMap(spin + 3 * i);
-    }
-    for (std::int32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::int32_t j = partner[k];
-      const Vec branch = ConstMap(position + 3 * j) - xi + offsets[image[k]];
-      const double distance_squared = branch.squaredNorm();
-      const double reach = Uniform ? uniform_reach : ri + radius[j];
-      Map stored_spring(spring + 3 * k);
-      if (distance_squared >= reach * reach) {
+  // Rows are taken in blocks so that the pairs a block touches are still in cache for pass 2.
+  thread_local std::vector<std::int32_t> touching_pair, touching_first;
+  for (std::int32_t first_row = 0; first_row < n; first_row += kRowBlock) {
+    const std::int32_t end_row = std::min(n, first_row + kRowBlock);
+    const auto block_pairs = static_cast<std::size_t>(row_start[end_row] - row_start[first_row]);
+    touching_pair.resize(block_pairs + kLaneCount);
+    touching_first.resize(block_pairs + kLaneCount);
+    // Pass 1: which pairs touch.
+    std::int32_t touching = 0;
+    for (std::int32_t i = first_row; i < end_row; ++i) {
+      const double xi = position[3 * i], yi = position[3 * i + 1], zi = position[3 * i + 2];
+      for (std::int32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+        const std::int32_t j = partner[k];
+        const Eigen::Vector3d& o = offsets[image[k]];
+        const double bx = position[3 * j] - xi + o[0];
+        const double by = position[3 * j + 1] - yi + o[1];
+        const double bz = position[3 * j + 2] - zi + o[2];
+        const double reach = Uniform ? uniform_reach : radius[i] + radius[j];
+        const bool touches = bx * bx + by * by + bz * bz < reach * reach;
+        touching_pair[static_cast<std::size_t>(touching)] = k;
+        touching_first[static_cast<std::size_t>(touching)] = i;
+        touching += touches ? 1 : 0;
         if constexpr (Friction) {
-          stored_spring.setZero();  // an open contact forgets its history
+          if (!touches) {  // an open contact forgets its history
+            spring[3 * k] = spring[3 * k + 1] = spring[3 * k + 2] = 0.0;
+          }
         }
-        continue;
       }
-      const PairConstants c = Uniform ? uniform : pair_constants(in.material, ri, radius[j],
-                                                                 mass[i], mass[j]);
-      const double distance = std::sqrt(distance_squared);
-      const Vec normal = branch * (1.0 / distance);
-      const double overlap = reach - distance;
+    }
 
-      Vec relative_velocity = ConstMap(velocity + 3 * j) - vi + gradient.cwiseProduct(branch);
-      double lever_i = 0.0, lever_j = 0.0;
-      if constexpr (Friction) {
-        lever_i = ri - 0.5 * overlap;
-        lever_j = radius[j] - 0.5 * overlap;
-        const Vec lever_spin = lever_i * wi + lever_j * ConstMap(spin + 3 * j);
-        relative_velocity -= lever_spin.cross(normal);
+    // Pass 2: the law on the touching pairs, four at a time.
+    for (std::int32_t b = 0; b < touching; b += kLaneCount) {
+      const int used = std::min(kLaneCount, touching - b);
+      std::int32_t i[kLaneCount], j[kLaneCount], k[kLaneCount];
+      V offset;
+      for (int l = 0; l < kLaneCount; ++l) {
+        const auto t = static_cast<std::size_t>(b + std::min(l, used - 1));  // spare lanes repeat
+        k[l] = touching_pair[t];
+        i[l] = touching_first[t];
+        j[l] = partner[k[l]];
+        const Eigen::Vector3d& o = offsets[image[k[l]]];
+        offset.x[l] = o[0];
+        offset.y[l] = o[1];
+        offset.z[l] = o[2];
       }
-      const double normal_velocity = relative_velocity.dot(normal);  // < 0 while approaching
-      const double fn = normal_force<Damped>(overlap, -normal_velocity, c, no_tension);
-      Vec contact_force = -fn * normal;  // on grain i
-      Vec spring_now = Vec::Zero();
+      const V branch = gather3(position, j) - gather3(position, i) + offset;
+      const Lanes distance_squared = branch.squaredNorm();
+      Lanes ri{}, rj{};
+      if constexpr (!Uniform || Friction) {
+        ri = Lanes{radius[i[0]], radius[i[1]], radius[i[2]], radius[i[3]]};
+        rj = Lanes{radius[j[0]], radius[j[1]], radius[j[2]], radius[j[3]]};
+      }
+      const Lanes reach = Uniform ? broadcast<Lanes>(uniform_reach) : ri + rj;
+      PairConstantsOf<Lanes> c = uniform;
+      if constexpr (!Uniform) {
+        const Lanes mi{mass[i[0]], mass[i[1]], mass[i[2]], mass[i[3]]};
+        const Lanes mj{mass[j[0]], mass[j[1]], mass[j[2]], mass[j[3]]};
+        c = pair_constants(in.material, ri, rj, mi, mj);
+      }
+      // The reciprocal of d² runs in parallel with the square root, and everything that does not
+      // need the normal (affine and translational velocity, spin cross branch) is formed from the
+      // raw branch vector, so the dependency chain through the square root stays short.
+      const Lanes distance = square_root(distance_squared);
+      const Lanes inverse_distance = distance * (one / distance_squared);
+      const V normal = branch * inverse_distance;
+      const Lanes overlap = reach - distance;
+
+      V relative_velocity =
+          gather3(velocity, j) - gather3(velocity, i) + gradient.cwiseProduct(branch);
+      // < 0 while approaching; spins add nothing along the normal.
+      const Lanes normal_velocity = relative_velocity.dot(branch) * inverse_distance;
+      const Lanes fn = normal_force<Damped>(overlap, -normal_velocity, c, no_tension);
+      V contact_force = -fn * normal;  // on grain i
+      V spring_now, torque_on_i, torque_on_j;
       if constexpr (Friction) {
-        const Vec tangential_velocity = relative_velocity - normal_velocity * normal;
-        Vec s = stored_spring;
-        const Vec ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
-        stored_spring = s;
+        const V wi = gather3(spin, i);
+        const V wj = gather3(spin, j);
+        const Lanes lever_i = ri - half * overlap;  // centre to contact point
+        const Lanes lever_j = rj - half * overlap;
+        if constexpr (Uniform) {
+          relative_velocity -= (lever_i * inverse_distance) * (wi + wj).cross(branch);
+        } else {
+          relative_velocity -=
+              inverse_distance * (lever_i * wi.cross(branch) + lever_j * wj.cross(branch));
+        }
+        const V tangential_velocity = relative_velocity - normal_velocity * normal;
+        V s;
+        for (int l = 0; l < kLaneCount; ++l) {
+          const double* stored = spring + 3 * k[l];
+          s.x[l] = stored[0];
+          s.y[l] = stored[1];
+          s.z[l] = stored[2];
+        }
+        const V ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
         spring_now = s;
         contact_force += ft;
-        const Vec arm_cross_ft = normal.cross(ft);
-        torque_i += lever_i * arm_cross_ft;
-        Map(torque + 3 * j) += lever_j * arm_cross_ft;
+        const V normal_cross_ft = normal.cross(ft);
+        torque_on_i = lever_i * normal_cross_ft;
+        torque_on_j = Uniform ? torque_on_i : lever_j * normal_cross_ft;
       }
-      force_i += contact_force;
-      Map(force + 3 * j) -= contact_force;
+      for (int l = 0; l < used; ++l) {
+        double* fi = force + 3 * i[l];
+        double* fj = force + 3 * j[l];
+        fi[0] += contact_force.x[l];
+        fi[1] += contact_force.y[l];
+        fi[2] += contact_force.z[l];
+        fj[0] -= contact_force.x[l];
+        fj[1] -= contact_force.y[l];
+        fj[2] -= contact_force.z[l];
+        if constexpr (Friction) {
+          double* ti = torque + 3 * i[l];
+          double* tj = torque + 3 * j[l];
+          ti[0] += torque_on_i.x[l];
+          ti[1] += torque_on_i.y[l];
+          ti[2] += torque_on_i.z[l];
+          tj[0] += torque_on_j.x[l];
+          tj[1] += torque_on_j.y[l];
+          tj[2] += torque_on_j.z[l];
+          double* stored = spring + 3 * k[l];
+          stored[0] = spring_now.x[l];
+          stored[1] = spring_now.y[l];
+          stored[2] = spring_now.z[l];
+        }
+      }
 
       if constexpr (Observe) {
-        sums->force_branch -= contact_force * branch.transpose();
-        sums->contact_force += contact_force.norm();
-        sums->elastic_energy += 0.5 * c.normal_stiffness * overlap * overlap;
-        if constexpr (Friction) {
-          sums->elastic_energy += 0.5 * spring_now.squaredNorm() / c.tangential_stiffness;
+        for (int l = 0; l < used; ++l) {
+          const Eigen::Vector3d f(contact_force.x[l], contact_force.y[l], contact_force.z[l]);
+          const Eigen::Vector3d r(branch.x[l], branch.y[l], branch.z[l]);
+          sums->force_branch -= f * r.transpose();
+          sums->contact_force += f.norm();
+          sums->elastic_energy += 0.5 * c.normal_stiffness[l] * overlap[l] * overlap[l];
+          if constexpr (Friction) {
+            const Eigen::Vector3d sl(spring_now.x[l], spring_now.y[l], spring_now.z[l]);
+            sums->elastic_energy += 0.5 * sl.squaredNorm() / c.tangential_stiffness[l];
+          }
+          sums->largest_overlap = std::max(sums->largest_overlap, overlap[l] / reach[l]);
+          sums->contacts.emplace_back(i[l], j[l]);
         }
-        sums->largest_overlap = std::max(sums->largest_overlap, overlap / reach);
-        sums->contacts.emplace_back(i, j);
       }
-    }
-    Map(force + 3 * i) += force_i;
-    if constexpr (Friction) {
-      Map(torque + 3 * i) += torque_i;
     }
   }
 }
@@ -132,8 +226,8 @@ void dispatch_uniform(const Scene& scene, const ForceLoopInput& in, Particles& p
 }
 
 template <bool Friction>
-void dispatch_damped(const Scene& scene, const ForceLoopInput& in, Particles& p,
-                     NeighborList& list, ContactSums* sums) {
+void dispatch_damped(const Scene& scene, const ForceLoopInput& in, Particles& p, NeighborList& list,
+                     ContactSums* sums) {
   if (scene.damped) {
     dispatch_uniform<Friction, true>(scene, in, p, list, sums);
   } else {

@@ -18,10 +18,11 @@ namespace jam::core {
 
 /// Sums over contacts gathered on observed steps only.
 struct ContactSums {
-  Eigen::Matrix3d force_branch = Eigen::Matrix3d::Zero();  ///< Σ f_i·r_j [N·m], f on b, r from g to b
-  double contact_force = 0.0;       ///< Σ |f_c| over contacts [N]
-  double elastic_energy = 0.0;      ///< Σ ½k_n·δ² + |f_te|²/(2k_t) [J]
-  double largest_overlap = 0.0;     ///< max δ/(R_g+R_b) [-]
+  Eigen::Matrix3d force_branch =
+      Eigen::Matrix3d::Zero();   ///< Σ f_i·r_j [N·m], f on b, r from g to b
+  double contact_force = 0.0;    ///< Σ |f_c| over contacts [N]
+  double elastic_energy = 0.0;   ///< Σ ½k_n·δ² + |f_te|²/(2k_t) [J]
+  double largest_overlap = 0.0;  ///< max δ/(R_g+R_b) [-]
   std::vector<std::pair<std::int32_t, std::int32_t>> contacts;  ///< pairs with δ > 0
 };
 

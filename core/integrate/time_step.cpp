@@ -27,8 +27,8 @@ double critical_time_step(const Material& material, const Particles& particles,
   double limit = damped_limit(std::sqrt(kn / (0.5 * m)), material.normal_damping);
   if (with_friction) {
     const double inverse_effective_mass = 2.0 / m + 2.0 * r * r / inertia;
-    limit = std::min(limit, damped_limit(std::sqrt(kt * inverse_effective_mass),
-                                         material.tangential_damping));
+    limit = std::min(
+        limit, damped_limit(std::sqrt(kt * inverse_effective_mass), material.tangential_damping));
   }
   return limit;
 }

@@ -7,6 +7,11 @@
 
 namespace jam::core {
 
+namespace {
+// 10⁹ grains take 24 GB of centres alone: beyond any specimen this code is meant for.
+constexpr long kLargestPacking = 1'000'000'000;
+}  // namespace
+
 Packing read_packing_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
@@ -30,6 +35,11 @@ Packing read_packing_file(const std::string& path) {
       if (!(fields >> count >> packing.side) || count <= 0 || !(packing.side > 0.0) ||
           !std::isfinite(packing.side)) {
         fail(line, "expected the header \"N L\" with N > 0 and a positive side L in m");
+      }
+      if (count > kLargestPacking) {
+        fail(line, "the header announces " + std::to_string(count) +
+                       " grains, more than this reader accepts (" +
+                       std::to_string(kLargestPacking) + ")");
       }
       packing.centres.resize(3, count);
       continue;

@@ -25,8 +25,8 @@ void State::validate() const {
   if (!neighbors.row_start.empty()) {
     require(static_cast<Eigen::Index>(neighbors.row_start.size()) == n + 1, "neighbors/row_start",
             "N+1 row offsets");
-    require(neighbors.row_start.back() == static_cast<std::int32_t>(pairs),
-            "neighbors/row_start", "a last offset equal to the pair count");
+    require(neighbors.row_start.back() == static_cast<std::int32_t>(pairs), "neighbors/row_start",
+            "a last offset equal to the pair count");
     require(neighbors.build_position.cols() == n, "neighbors/build_position",
             "one column per grain");
   }

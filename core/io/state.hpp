@@ -17,7 +17,7 @@ namespace jam::core {
 /// store) writes the same list.
 struct State {
   Material material;
-  double time_step = 0.0;              ///< [s]
+  double time_step = 0.0;         ///< [s]
   bool forced_time_step = false;  ///< the step was allowed above the stable limit
   bool spatial_sort = true;       ///< reorder grains along the bins at each build
   HealthLimits health;
@@ -35,7 +35,7 @@ struct State {
   std::int64_t step = 0;
   double time = 0.0;  ///< [s]
 
-  double reference_energy = 0.0;        ///< energy at the last health check [J]
+  double reference_energy = 0.0;  ///< energy at the last health check [J]
   bool has_reference_energy = false;
   bool loaded_since_check = false;  ///< work may have been done on the grains since that check
   std::int64_t steps_since_check = 0;

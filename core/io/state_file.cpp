@@ -193,6 +193,9 @@ State read_state_file(const std::string& path) {
   if (!in) {
     throw std::runtime_error(path + ": cannot open state file");
   }
+  in.seekg(0, std::ios::end);
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0, std::ios::beg);
   char magic[sizeof kMagic] = {};
   if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
     throw std::runtime_error(path + ": not a jamcampaign state file");
@@ -211,9 +214,15 @@ State read_state_file(const std::string& path) {
     f.kind = get<Kind>(in, path);
     f.rows = get<std::uint64_t>(in, path);
     f.cols = get<std::uint64_t>(in, path);
+    if (f.kind != Kind::f64 && f.kind != Kind::i64 && f.kind != Kind::i32 && f.kind != Kind::u8) {
+      throw std::runtime_error(path + ": state field " + name + " has an unknown element type");
+    }
     const std::size_t width = f.kind == Kind::u8 ? 1 : (f.kind == Kind::i32 ? 4 : 8);
-    if (f.rows > (1ull << 40) || f.cols > (1ull << 40)) {
-      throw std::runtime_error(path + ": state field " + name + " has an impossible shape");
+    const std::uint64_t remaining = file_size - static_cast<std::uint64_t>(in.tellg());
+    if (f.rows > remaining || f.cols > remaining ||
+        (f.rows > 0 && f.cols > remaining / f.rows / width)) {
+      throw std::runtime_error(path + ": state field " + name +
+                               " claims more bytes than the file holds (truncated or corrupt)");
     }
     f.bytes.resize(f.rows * f.cols * width);
     if (!in.read(f.bytes.data(), static_cast<std::streamsize>(f.bytes.size()))) {

@@ -6,16 +6,21 @@
 
 namespace jam::core {
 
+double Material::stiffness_per_reduced_diameter() const {
+  return 0.5 * std::numbers::pi * young_modulus;
+}
+
 double Material::normal_stiffness(double diameter_g, double diameter_b) const {
-  const double reduced_diameter = diameter_g * diameter_b / (diameter_g + diameter_b);
-  return 0.5 * std::numbers::pi * young_modulus * reduced_diameter;
+  return stiffness_per_reduced_diameter() * (diameter_g * diameter_b / (diameter_g + diameter_b));
 }
 
 double Material::tangential_stiffness(double diameter_g, double diameter_b) const {
   return normal_stiffness(diameter_g, diameter_b) / stiffness_ratio;
 }
 
-double Material::grain_mass(double d) const { return density * std::numbers::pi * d * d * d / 6.0; }
+double Material::grain_mass(double d) const {
+  return density * std::numbers::pi * d * d * d / 6.0;
+}
 
 void Material::validate(const std::string& where) const {
   auto require = [&](bool ok, const char* field, const char* expected) {
@@ -31,9 +36,9 @@ void Material::validate(const std::string& where) const {
           "kappa = k_n/k_t > 0");
   require(std::isfinite(normal_damping) && normal_damping >= 0.0 && normal_damping < 1.0,
           "normal_damping", "a damping ratio in [0, 1)");
-  require(std::isfinite(tangential_damping) && tangential_damping >= 0.0 &&
-              tangential_damping < 1.0,
-          "tangential_damping", "a damping ratio in [0, 1)");
+  require(
+      std::isfinite(tangential_damping) && tangential_damping >= 0.0 && tangential_damping < 1.0,
+      "tangential_damping", "a damping ratio in [0, 1)");
   require(std::isfinite(friction) && friction >= 0.0, "friction", "a coefficient >= 0");
 }
 

@@ -20,6 +20,8 @@ struct Material {
 
   /// Normal stiffness k_n = (π/2)·E·D* [N/m] for a pair of diameters, D* = D_g·D_b/(D_g+D_b).
   double normal_stiffness(double diameter_g, double diameter_b) const;
+  /// (π/2)·E [Pa]: k_n per unit reduced diameter.
+  double stiffness_per_reduced_diameter() const;
   /// Tangential stiffness k_t = k_n/κ [N/m].
   double tangential_stiffness(double diameter_g, double diameter_b) const;
   /// Mass of a sphere of diameter d, ρπd³/6 [kg].

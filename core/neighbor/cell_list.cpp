@@ -36,6 +36,39 @@ CellList::CellList(const Eigen::Matrix3Xd& wrapped_positions, const Eigen::Vecto
   }
 }
 
+namespace {
+// Interleaves the bits of three 10-bit bin coordinates into one Morton key.
+std::uint32_t spread_bits(std::uint32_t v) {
+  v &= 0x3ffu;
+  v = (v | (v << 16)) & 0x30000ffu;
+  v = (v | (v << 8)) & 0x300f00fu;
+  v = (v | (v << 4)) & 0x30c30c3u;
+  v = (v | (v << 2)) & 0x9249249u;
+  return v;
+}
+}  // namespace
+
+std::vector<std::int32_t> CellList::order_along_curve() const {
+  const auto bin_count = bin_start_.size() - 1;
+  std::vector<std::pair<std::uint32_t, std::int32_t>> keyed(bin_count);
+  for (std::size_t b = 0; b < bin_count; ++b) {
+    const auto bin = static_cast<std::int32_t>(b);
+    const auto x = static_cast<std::uint32_t>(bin / (bins_[1] * bins_[2]));
+    const auto y = static_cast<std::uint32_t>((bin / bins_[2]) % bins_[1]);
+    const auto z = static_cast<std::uint32_t>(bin % bins_[2]);
+    keyed[b] = {(spread_bits(x) << 2) | (spread_bits(y) << 1) | spread_bits(z), bin};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::int32_t> order;
+  order.reserve(members_.size());
+  for (const auto& [key, bin] : keyed) {
+    const auto b = static_cast<std::size_t>(bin);
+    order.insert(order.end(), members_.begin() + bin_start_[b],
+                 members_.begin() + bin_start_[b + 1]);
+  }
+  return order;
+}
+
 std::vector<std::int32_t> CellList::stencil(std::int32_t b) const {
   const std::array<std::int32_t, 3> c{b / (bins_[1] * bins_[2]), (b / bins_[2]) % bins_[1],
                                       b % bins_[2]};

@@ -22,8 +22,9 @@ class CellList {
   const std::vector<std::int32_t>& members() const { return members_; }
   /// The distinct bins within one bin of b along every axis (periodic), b included.
   std::vector<std::int32_t> stencil(std::int32_t b) const;
-  /// Grain indices ordered by bin (stable): a locality-improving order.
-  const std::vector<std::int32_t>& order_by_bin() const { return members_; }
+  /// Grain indices ordered along the Morton (Z-order) curve through the bins, stable within a
+  /// bin: grains close in space end up close in memory, for every axis at once.
+  std::vector<std::int32_t> order_along_curve() const;
 
  private:
   std::array<std::int32_t, 3> bins_{};

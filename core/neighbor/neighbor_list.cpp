@@ -85,7 +85,7 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
   }
   if (spatial_sort) {
     const CellList unsorted(particles.position, lengths, range);
-    const std::vector<std::int32_t>& order = unsorted.order_by_bin();
+    const std::vector<std::int32_t> order = unsorted.order_along_curve();
     particles.permute(order);
     for (std::size_t k = 0; k < n; ++k) {
       new_of_old[static_cast<std::size_t>(order[k])] = static_cast<std::int32_t>(k);
@@ -202,8 +202,9 @@ void NeighborList::advance_bound(double largest_displacement, const Eigen::Vecto
 }
 
 NeighborList::Snapshot NeighborList::snapshot() const {
-  return {skin_,           row_start_,     partner_,           image_,      tangential_spring_,
-          build_position_, build_lengths_, displacement_bound_, build_count_};
+  return {skin_,          row_start_,          partner_,
+          image_,         tangential_spring_,  build_position_,
+          build_lengths_, displacement_bound_, build_count_};
 }
 
 NeighborList NeighborList::from_snapshot(const Snapshot& s, const Particles& particles) {

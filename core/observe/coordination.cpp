@@ -56,8 +56,8 @@ Coordination coordination(std::int64_t n,
     }
   }
   out.non_rattlers = kept;
-  out.non_rattler = kept > 0 ? static_cast<double>(kept_contacts_twice) / static_cast<double>(kept)
-                             : 0.0;
+  out.non_rattler =
+      kept > 0 ? static_cast<double>(kept_contacts_twice) / static_cast<double>(kept) : 0.0;
   out.rattler_fraction = 1.0 - static_cast<double>(kept) / static_cast<double>(n);
   return out;
 }

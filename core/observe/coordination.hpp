@@ -10,10 +10,10 @@ namespace jam::core {
 
 /// Coordination of a contact network.
 struct Coordination {
-  double mean = 0.0;             ///< Z = M/N, M counting each contact twice
-  double non_rattler = 0.0;      ///< Z⁴ = M⁴/N⁴ over grains left after rattler removal (0 if none)
-  double rattler_fraction = 0.0; ///< 1 − N⁴/N
-  std::int64_t non_rattlers = 0; ///< N⁴
+  double mean = 0.0;         ///< Z = M/N, M counting each contact twice
+  double non_rattler = 0.0;  ///< Z⁴ = M⁴/N⁴ over grains left after rattler removal (0 if none)
+  double rattler_fraction = 0.0;  ///< 1 − N⁴/N
+  std::int64_t non_rattlers = 0;  ///< N⁴
 };
 
 /// Z and Z⁴ of n grains with the given contacts (pairs of grain indices, each contact once).

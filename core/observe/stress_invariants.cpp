@@ -14,8 +14,7 @@ StressInvariants stress_invariants(const Eigen::Matrix3d& sigma) {
   const double j2 = 0.5 * (deviator.array().square()).sum();
   const double j3 = deviator.determinant();
   out.deviatoric = std::sqrt(3.0 * j2);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(symmetric,
-                                                              Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(symmetric, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d ascending = solver.eigenvalues();
   out.principal = Eigen::Vector3d(ascending[2], ascending[1], ascending[0]);
   if (j2 > 0.0) {

@@ -23,8 +23,8 @@ class NumericalBlowUp : public std::runtime_error {
 
 /// Limits checked every health_interval steps (and on every observed step).
 struct HealthLimits {
-  std::int64_t interval = 1000;      ///< steps between checks
-  double largest_overlap = 0.1;      ///< max allowed δ/(R_g+R_b)
+  std::int64_t interval = 1000;  ///< steps between checks
+  double largest_overlap = 0.1;  ///< max allowed δ/(R_g+R_b)
   /// Allowed relative growth of kinetic + elastic energy between checks while the cell is not
   /// deformed and the contact law is unchanged (no work is done on the grains then).
   double energy_growth = 0.1;

@@ -137,12 +137,19 @@ void Simulation::set_friction(double friction) {
   if (!(friction >= 0.0) || !std::isfinite(friction)) {
     throw std::invalid_argument("friction: expected a coefficient >= 0");
   }
+  const double previous = material_.friction;
   material_.friction = friction;
+  configure_scene();
+  try {
+    require_stable_time_step();
+  } catch (const std::invalid_argument&) {
+    material_.friction = previous;  // refused: leave the simulation as it was
+    configure_scene();
+    throw;
+  }
   if (friction == 0.0) {
     neighbors_.clear_history();
   }
-  configure_scene();
-  require_stable_time_step();
   loaded_since_check_ = true;
 }
 
@@ -173,6 +180,9 @@ Observation Simulation::step_observed() {
 template <bool Observe>
 void Simulation::advance(Observation* observation) {
   if (neighbors_.needs_rebuild(particles_, cell_)) {
+    if (!particles_.position.allFinite()) {  // a rebuild cannot bin a non-finite position
+      throw NumericalBlowUp("non-finite grain position at a neighbour rebuild", step_);
+    }
     neighbors_.build(particles_, cell_, spatial_sort_);
   }
   PeriodicCell next = cell_;
@@ -202,8 +212,8 @@ void Simulation::advance(Observation* observation) {
     o.friction = material_.friction;
     if (o.contacts > 0) {
       o.mean_contact_force = sums.contact_force / static_cast<double>(o.contacts);
-      const double mean_net = particles_.force.colwise().norm().sum() /
-                              static_cast<double>(particles_.size());
+      const double mean_net =
+          particles_.force.colwise().norm().sum() / static_cast<double>(particles_.size());
       o.unbalanced_force_ratio = o.mean_contact_force > 0.0 ? mean_net / o.mean_contact_force : 0.0;
     }
   }
@@ -235,8 +245,7 @@ void Simulation::check_health(const Observation& o) {
   // floor is the energy of overlaps of 1e-9 contact distance per grain.
   const double diameter = 2.0 * particles_.radius.maxCoeff();
   const double floor = 0.5 * material_.normal_stiffness(diameter, diameter) *
-                       std::pow(1e-9 * diameter, 2) *
-                       static_cast<double>(particles_.size());
+                       std::pow(1e-9 * diameter, 2) * static_cast<double>(particles_.size());
   if (has_reference_energy_ && !loaded_since_check_ &&
       energy > (1.0 + health_.energy_growth) * reference_energy_ + floor) {
     std::ostringstream msg;

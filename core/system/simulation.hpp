@@ -19,11 +19,11 @@ namespace jam::core {
 
 /// How a simulation steps; every field has a default a user need not touch.
 struct SimulationOptions {
-  double time_step = 0.0;       ///< [s]; 0 chooses safety_factor × the stable limit
-  double safety_factor = 0.2;   ///< fraction of the stable limit used when time_step is 0
-  bool force_time_step = false; ///< allow a time_step above the stable limit
-  double skin = 0.05;           ///< neighbour-list skin as a fraction of the largest diameter
-  bool spatial_sort = true;     ///< reorder grains along the cell-list bins at each build
+  double time_step = 0.0;        ///< [s]; 0 chooses safety_factor × the stable limit
+  double safety_factor = 0.2;    ///< fraction of the stable limit used when time_step is 0
+  bool force_time_step = false;  ///< allow a time_step above the stable limit
+  double skin = 0.05;            ///< neighbour-list skin as a fraction of the largest diameter
+  bool spatial_sort = true;      ///< reorder grains along the cell-list bins at each build
   HealthLimits health;
 };
 
