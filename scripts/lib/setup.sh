@@ -1,0 +1,26 @@
+# Shared by scripts/test and scripts/demo: install what is missing, configure and build.
+# Debian 12 as root (or with sudo). Source it; it defines ensure_packages and build_project.
+
+JAM_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev
+              libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libgtest-dev)
+
+ensure_packages() {
+  local missing=()
+  for p in "${JAM_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -gt 0 ]; then
+    echo "installing: ${missing[*]}"
+    local sudo=""
+    [ "$(id -u)" -eq 0 ] || sudo="sudo"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}"
+  fi
+}
+
+# build_project SOURCE_DIR: Release build in SOURCE_DIR/build with all cores.
+build_project() {
+  local source=$1
+  cmake -S "$source" -B "$source/build" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$source/build" -j"$(nproc)"
+}
