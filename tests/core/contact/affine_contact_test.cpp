@@ -42,13 +42,15 @@ TEST(AffineContact, CompressionAlongTheBranchLoadsTheNormalDashpot) {
   pair.cell.set_strain_rate(Eigen::Vector3d(rate, 0.0, 0.0));
   pair.evaluate(2e-8);
   // Approach rate ε̇·a: f_n = k_n·δ + c_n·ε̇·a, pushing grain 0 towards −x.
-  const double fn = pair.constants.normal_stiffness * delta + pair.constants.normal_dashpot * rate * a;
+  const double fn =
+      pair.constants.normal_stiffness * delta + pair.constants.normal_dashpot * rate * a;
   EXPECT_NEAR(pair.grains.force(0, 0), -fn, 1e-12 * fn);
   EXPECT_NEAR(pair.grains.force(0, 1), fn, 1e-12 * fn);
   // Extension instead: the dashpot now pulls, f_n = k_n·δ − c_n·ε̇·a (still positive here).
   pair.cell.set_strain_rate(Eigen::Vector3d(-rate, 0.0, 0.0));
   pair.evaluate(2e-8);
-  const double pulled = pair.constants.normal_stiffness * delta - pair.constants.normal_dashpot * rate * a;
+  const double pulled =
+      pair.constants.normal_stiffness * delta - pair.constants.normal_dashpot * rate * a;
   ASSERT_GT(pulled, 0.0);
   EXPECT_NEAR(pair.grains.force(0, 0), -pulled, 1e-12 * pulled);
 }
@@ -68,7 +70,8 @@ TEST(AffineContact, IsochoricShearAcrossADiagonalContactLoadsTheTangentialSpring
     const Eigen::Vector3d expected = -fn * n + spring + pair.constants.tangential_dashpot * vt;
     ASSERT_LT((spring + pair.constants.tangential_dashpot * vt).norm(),
               pair.material.friction * fn);  // sticking
-    EXPECT_LT((pair.grains.force.col(0) - expected).norm(), 1e-12 * expected.norm()) << "step " << s;
+    EXPECT_LT((pair.grains.force.col(0) - expected).norm(), 1e-12 * expected.norm())
+        << "step " << s;
     EXPECT_LT((pair.list.tangential_spring().col(0) - spring).norm(), 1e-12 * spring.norm());
     // Torque on g: (R − δ/2)·n × f_t, the same on b.
     const Eigen::Vector3d ft = spring + pair.constants.tangential_dashpot * vt;

@@ -15,8 +15,8 @@ namespace jam::core {
 namespace {
 
 struct Collision {
-  double restitution = 0.0;      // separation speed / approach speed
-  double duration = 0.0;         // time with positive overlap [s], interpolated at both ends
+  double restitution = 0.0;         // separation speed / approach speed
+  double duration = 0.0;            // time with positive overlap [s], interpolated at both ends
   double largest_attraction = 0.0;  // max normal force pulling the grains together [N]
   double largest_repulsion = 0.0;   // max normal force pushing them apart [N]
   double momentum_error = 0.0;      // |p_after| / (m·v)

@@ -140,7 +140,8 @@ TEST(PeriodicContact, AffineVelocityChangesTheTangentialForce) {
   const Eigen::Vector3d lengths(3.3 * D, 3.7 * D, 4.1 * D);
   const Eigen::Vector3d r = 0.99 * D * Eigen::Vector3d(1.13, 0.93, 0.11).normalized();
   const Eigen::Vector3d inside = 0.5 * lengths - 0.5 * r;
-  const Record sheared = run_pair(inside, r, lengths, Eigen::Vector3d(3000.0, -1000.0, -2000.0), true, 5);
+  const Record sheared =
+      run_pair(inside, r, lengths, Eigen::Vector3d(3000.0, -1000.0, -2000.0), true, 5);
   const Record still = run_pair(inside, r, lengths, Eigen::Vector3d::Zero(), true, 5);
   // Tangential parts of the force on grain 0 (the normal part is dominated by the overlap).
   const Eigen::Vector3d n = r.normalized();

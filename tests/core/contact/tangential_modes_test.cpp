@@ -38,7 +38,8 @@ Oscillation measure(const std::vector<double>& x, double dt) {
   if (crossings.size() < 3) {
     return o;
   }
-  o.period = 2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  o.period =
+      2.0 * (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const auto per_period = static_cast<std::size_t>(o.period / dt);
   double first = 0.0, last = 0.0;
   for (std::size_t k = 0; k < per_period && k < x.size(); ++k) {
@@ -54,15 +55,16 @@ TEST(TangentialModes, PeriodicChainOscillatesAtTheStuckContactFrequencies) {
   m.normal_damping = 0.0;
   m.tangential_damping = 0.0;
   m.friction = 1.0e6;  // never slides
-  const double overlap = 1.0e-2 * D;  // large enough that the lever arm R − δ/2 differs from R by 0.5%
+  const double overlap =
+      1.0e-2 * D;  // large enough that the lever arm R − δ/2 differs from R by 0.5%
   const double a = D - overlap;  // centre spacing
   Eigen::Matrix3Xd c(3, 4);
   for (int k = 0; k < 4; ++k) {
     c.col(k) = Eigen::Vector3d((k + 0.5) * a, 1.5 * D, 1.5 * D);
   }
   Particles p = Particles::at_rest(c, m);
-  const double u = 1.0e-3;   // m/s
-  const double w = 10.0;     // rad/s
+  const double u = 1.0e-3;  // m/s
+  const double w = 10.0;    // rad/s
   for (int k = 0; k < 4; ++k) {
     p.velocity(1, k) = (k % 2 == 0 ? 1.0 : -1.0) * u;
     p.spin(2, k) = w;

@@ -41,7 +41,8 @@ Gas dense_gas(std::uint64_t seed) {
   for (Eigen::Index i = 0; i < c.cols(); ++i) {
     c.col(i) += Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
   }
-  Gas gas{Particles::at_rest(c, elastic_frictionless()), PeriodicCell(Eigen::Vector3d::Constant(3 * a))};
+  Gas gas{Particles::at_rest(c, elastic_frictionless()),
+          PeriodicCell(Eigen::Vector3d::Constant(3 * a))};
   std::normal_distribution<double> speed(0.0, 0.05);
   for (Eigen::Index i = 0; i < c.cols(); ++i) {
     gas.grains.velocity.col(i) = Eigen::Vector3d(speed(rng), speed(rng), speed(rng));

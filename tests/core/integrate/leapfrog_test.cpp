@@ -57,7 +57,8 @@ TEST(Leapfrog, KickDriftWithAffineStretchAndOnStepEnergies) {
 }
 
 TEST(Leapfrog, ConstantForceIsIntegratedExactly) {
-  // Central differences are exact for constant acceleration: x_n = x_0 + v_{1/2}·nΔt + a·Δt²·n(n−1)/2.
+  // Central differences are exact for constant acceleration: x_n = x_0 + v_{1/2}·nΔt +
+  // a·Δt²·n(n−1)/2.
   const Material m;
   Eigen::Matrix3Xd c = Eigen::Matrix3Xd::Zero(3, 1);
   Particles p = Particles::at_rest(c, m);

@@ -15,8 +15,8 @@ class PackingFile : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::path(testing::TempDir()) /
-           ("jam_packing_" + std::string(
-                                 ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("jam_packing_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -42,7 +42,8 @@ class PackingFile : public ::testing::Test {
 
 TEST_F(PackingFile, ReadsCommentsHeaderAndCentres) {
   const std::string path =
-      write("good.txt", "# N L\n# another comment\n3 1.5e-3\n0 0 0\n1e-4 2e-4 3e-4\n\n1.4e-3 7e-4 1e-5\n");
+      write("good.txt",
+            "# N L\n# another comment\n3 1.5e-3\n0 0 0\n1e-4 2e-4 3e-4\n\n1.4e-3 7e-4 1e-5\n");
   const Packing p = read_packing_file(path);
   EXPECT_EQ(p.side, 1.5e-3);
   ASSERT_EQ(p.centres.cols(), 3);

@@ -21,9 +21,10 @@ namespace {
 constexpr double D = test::kDiameter;
 
 std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::path(testing::TempDir()) /
-                   ("jam_state_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                    "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const auto dir =
+      std::filesystem::path(testing::TempDir()) /
+      ("jam_state_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -103,7 +104,8 @@ TEST(StateFile, StateSavedBeforeTheFirstStepRestoresToo) {
   std::mt19937_64 rng(62);
   const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(6.0 * D);
   Particles p = Particles::at_rest(
-      test::random_centres(rng, Eigen::VectorXd::Constant(150, 0.5 * D), lengths, 0.97), Material{});
+      test::random_centres(rng, Eigen::VectorXd::Constant(150, 0.5 * D), lengths, 0.97),
+      Material{});
   Simulation original(p, PeriodicCell(lengths), Material{});
   original.set_strain_rate(Eigen::Vector3d(-300.0, 100.0, 200.0));
   write_state_file(path, original.save());

@@ -23,7 +23,9 @@ Particles paper_pair(const Material& m) {
   return Particles::at_rest(c, m);
 }
 
-double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
+double relative(double a, double b) {
+  return std::abs(a - b) / std::abs(b);
+}
 
 TEST(Material, DefaultsAreThePapersTable1) {
   const Material m;

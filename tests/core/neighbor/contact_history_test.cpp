@@ -21,13 +21,14 @@ namespace {
 constexpr double D = test::kDiameter;
 
 // Spring of each listed pair, oriented as the force on the grain with the smaller id.
-std::map<test::IdPair, Eigen::Vector3d> springs_by_id(const NeighborList& list,
-                                                      const Particles& p, int* swapped_rows) {
+std::map<test::IdPair, Eigen::Vector3d> springs_by_id(const NeighborList& list, const Particles& p,
+                                                      int* swapped_rows) {
   std::map<test::IdPair, Eigen::Vector3d> out;
   for (std::size_t i = 0; i + 1 < list.row_start().size(); ++i) {
     for (std::int32_t k = list.row_start()[i]; k < list.row_start()[i + 1]; ++k) {
       const std::int64_t a = p.id[i];
-      const std::int64_t b = p.id[static_cast<std::size_t>(list.partner()[static_cast<std::size_t>(k)])];
+      const std::int64_t b =
+          p.id[static_cast<std::size_t>(list.partner()[static_cast<std::size_t>(k)])];
       const Eigen::Vector3d s = list.tangential_spring().col(k);
       if (a > b && swapped_rows != nullptr && !s.isZero(0.0)) {
         ++*swapped_rows;
@@ -44,8 +45,8 @@ struct Bench {
   PairConstants constants;
   double dt = 2.0e-8;
   void forces(Particles& p, NeighborList& list, ContactSums* sums = nullptr) const {
-    compute_contact_forces(Scene::of(material, p), ForceLoopInput{cell, material, constants, dt},
-                           p, list, sums);
+    compute_contact_forces(Scene::of(material, p), ForceLoopInput{cell, material, constants, dt}, p,
+                           list, sums);
   }
 };
 
@@ -62,8 +63,7 @@ TEST(ContactHistory, SpringsSurviveRebuildsThatRenumberGrainsAndForcesByIdAreUnc
   const int n = 200;
   // Random order in space, overlaps up to 6% of D.
   Particles p = Particles::at_rest(
-      test::random_centres(rng, Eigen::VectorXd::Constant(n, 0.5 * D), lengths, 0.94),
-      Material{});
+      test::random_centres(rng, Eigen::VectorXd::Constant(n, 0.5 * D), lengths, 0.94), Material{});
   const Bench bench = paper_bench(lengths);
   NeighborList list(0.1 * D);
   list.build(p, bench.cell, /*spatial_sort=*/false);
@@ -83,7 +83,8 @@ TEST(ContactHistory, SpringsSurviveRebuildsThatRenumberGrainsAndForcesByIdAreUnc
       }
       ++contacts;
       const Eigen::Vector3d nrm = r.normalized();
-      const double angle = 0.37 * static_cast<double>(p.id[i] + 3 * p.id[static_cast<std::size_t>(j)]);
+      const double angle =
+          0.37 * static_cast<double>(p.id[i] + 3 * p.id[static_cast<std::size_t>(j)]);
       Eigen::Vector3d t = nrm.cross(Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.3));
       t.normalize();
       list.tangential_spring().col(k) =
@@ -125,7 +126,8 @@ TEST(ContactHistory, SpringsSurviveRebuildsThatRenumberGrainsAndForcesByIdAreUnc
   for (const auto& [id, f] : before.force) {
     EXPECT_LT((after.force.at(id) - f).norm(), 1e-12 * std::max(f.norm(), 1e-3)) << "id " << id;
     const Eigen::Vector3d& t = before.torque.at(id);
-    EXPECT_LT((after.torque.at(id) - t).norm(), 1e-12 * std::max(t.norm(), 1e-3 * D)) << "id " << id;
+    EXPECT_LT((after.torque.at(id) - t).norm(), 1e-12 * std::max(t.norm(), 1e-3 * D))
+        << "id " << id;
   }
 
   // A slightly perturbed configuration, rebuilt again: the carried springs are still exact, and

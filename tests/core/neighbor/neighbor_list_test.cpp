@@ -195,7 +195,8 @@ TEST(NeighborList, NeedsRebuildNeverMissesANewContact) {
       for (std::size_t i = 0; i + 1 < list.row_start().size(); ++i) {
         for (std::int32_t k = list.row_start()[i]; k < list.row_start()[i + 1]; ++k) {
           const auto j = list.partner()[static_cast<std::size_t>(k)];
-          const Eigen::Vector3d d = p.position.col(j) - p.position.col(static_cast<Eigen::Index>(i));
+          const Eigen::Vector3d d =
+              p.position.col(j) - p.position.col(static_cast<Eigen::Index>(i));
           const Eigen::Vector3d r = d + offsets[list.image()[static_cast<std::size_t>(k)]];
           ASSERT_LT((r - test::minimum_image(d, cell.lengths())).norm(), 1e-12 * D);
         }
@@ -253,8 +254,8 @@ TEST(NeighborList, ApproachingPairAndAffineCompressionTriggerARebuildBeforeConta
       }
       list.advance_bound(0.0, scale);
       asked = list.needs_rebuild(p, cell);
-      const double gap = test::minimum_image(p.position.col(1) - p.position.col(0),
-                                             cell.lengths()).norm() - D;
+      const double gap =
+          test::minimum_image(p.position.col(1) - p.position.col(0), cell.lengths()).norm() - D;
       ASSERT_TRUE(asked || gap > 0.0) << "contact at step " << s << " without a rebuild";
     }
     EXPECT_TRUE(asked);

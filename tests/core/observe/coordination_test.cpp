@@ -34,9 +34,9 @@ TEST(Coordination, RattlerChainIsRemovedIterativelyLeavingTheCore) {
   const Contacts c = cluster_with_rattler_chain();
   ASSERT_EQ(c.size(), 17u);
   const Coordination z = coordination(9, c);
-  EXPECT_NEAR(z.mean, 34.0 / 9.0, 1e-15);        // Z = M/N, M counts each contact twice
-  EXPECT_EQ(z.non_rattlers, 5);                   // only K5 survives
-  EXPECT_NEAR(z.non_rattler, 4.0, 1e-15);        // Z⁴ = 20/5
+  EXPECT_NEAR(z.mean, 34.0 / 9.0, 1e-15);  // Z = M/N, M counts each contact twice
+  EXPECT_EQ(z.non_rattlers, 5);            // only K5 survives
+  EXPECT_NEAR(z.non_rattler, 4.0, 1e-15);  // Z⁴ = 20/5
   EXPECT_NEAR(z.rattler_fraction, 4.0 / 9.0, 1e-15);
   // The order in which contacts are listed, and their orientation, do not matter.
   Contacts shuffled = c;

@@ -63,8 +63,8 @@ TEST(LoveStress, CubicLatticeWithUniformOverlapIsIsotropicKnDeltaOverASquared) {
     EXPECT_NEAR(o.largest_overlap, delta / D, 1e-9 * delta / D);
     EXPECT_NEAR(o.mean_contact_force, kn * delta, 1e-10 * kn * delta);
     EXPECT_LT(o.unbalanced_force_ratio, 1e-10);  // a perfect lattice is in equilibrium
-    EXPECT_NEAR(o.solid_fraction, grains * std::numbers::pi * D * D * D / 6.0 / (grains * a * a * a),
-                1e-12);
+    EXPECT_NEAR(o.solid_fraction,
+                grains * std::numbers::pi * D * D * D / 6.0 / (grains * a * a * a), 1e-12);
     EXPECT_LT(o.kinetic_energy(), 1e-20 * o.elastic_energy);  // at rest: only round-off kicks
   }
 }
@@ -94,8 +94,8 @@ TEST(LoveStress, CuboidLatticeWithAxisDependentOverlapsGivesTheAnisotropicStress
 }
 
 TEST(LoveStress, StretchedLatticeWithoutContactsHasZeroStress) {
-  const Observation o = observe_lattice(Eigen::Vector3i(3, 3, 3),
-                                        Eigen::Vector3d::Constant(-0.02 * D));
+  const Observation o =
+      observe_lattice(Eigen::Vector3i(3, 3, 3), Eigen::Vector3d::Constant(-0.02 * D));
   EXPECT_EQ(o.contacts, 0);
   EXPECT_EQ(o.stress.norm(), 0.0);
   EXPECT_EQ(o.coordination.mean, 0.0);

@@ -13,10 +13,9 @@ namespace {
 
 // An arbitrary rotation, so that the principal axes are not the cell axes.
 Eigen::Matrix3d rotated(const Eigen::Vector3d& principal) {
-  const Eigen::Matrix3d r =
-      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()) *
-       Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.3, -0.2, 1.0).normalized()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, -0.5).normalized()) *
+                             Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.3, -0.2, 1.0).normalized()))
+                                .toRotationMatrix();
   return r * principal.asDiagonal() * r.transpose();
 }
 

@@ -73,10 +73,9 @@ inline Eigen::Matrix3Xd random_centres(std::mt19937_64& rng, const Eigen::Vector
 
 /// Face-centred cubic lattice of cells³ unit cells of side a [m]: 4·cells³ centres.
 inline Eigen::Matrix3Xd fcc_centres(int cells, double a) {
-  const Eigen::Vector3d basis[4] = {Eigen::Vector3d(0.25, 0.25, 0.25),
-                                    Eigen::Vector3d(0.75, 0.75, 0.25),
-                                    Eigen::Vector3d(0.75, 0.25, 0.75),
-                                    Eigen::Vector3d(0.25, 0.75, 0.75)};
+  const Eigen::Vector3d basis[4] = {
+      Eigen::Vector3d(0.25, 0.25, 0.25), Eigen::Vector3d(0.75, 0.75, 0.25),
+      Eigen::Vector3d(0.75, 0.25, 0.75), Eigen::Vector3d(0.25, 0.75, 0.75)};
   Eigen::Matrix3Xd centres(3, 4 * cells * cells * cells);
   Eigen::Index k = 0;
   for (int x = 0; x < cells; ++x) {
@@ -126,8 +125,8 @@ inline std::set<IdPair> listed_pairs(const core::NeighborList& list, const core:
   std::set<IdPair> out;
   for (std::size_t i = 0; i + 1 < list.row_start().size(); ++i) {
     for (std::int32_t k = list.row_start()[i]; k < list.row_start()[i + 1]; ++k) {
-      out.insert(id_pair(p.id[i], p.id[static_cast<std::size_t>(list.partner()[
-                                      static_cast<std::size_t>(k)])]));
+      out.insert(id_pair(
+          p.id[i], p.id[static_cast<std::size_t>(list.partner()[static_cast<std::size_t>(k)])]));
     }
   }
   return out;

@@ -65,8 +65,8 @@ TEST(BlowUp, NaNVelocityIsANumericalBlowUpEvenWhenANeighbourRebuildComesFirst) {
   } catch (const NumericalBlowUp& e) {
     EXPECT_LE(e.step(), 999) << e.what();
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected NumericalBlowUp, got another exception at step "
-                  << sim.step_count() << " (" << sim.neighbors().build_count() - builds
+    ADD_FAILURE() << "expected NumericalBlowUp, got another exception at step " << sim.step_count()
+                  << " (" << sim.neighbors().build_count() - builds
                   << " rebuilds since the injection at step 10): " << e.what();
   }
 }

@@ -159,7 +159,7 @@ TEST(Simulation, LoadingThatWouldShrinkASideBelowTwiceTheRangeStopsNamingTheSide
       stopped = true;
       const std::string what = e.what();
       EXPECT_NE(what.find("L2"), std::string::npos) << what;
-      EXPECT_EQ(sim.step_count(), steps_before);          // the refused step did not happen
+      EXPECT_EQ(sim.step_count(), steps_before);  // the refused step did not happen
       EXPECT_EQ(sim.cell().lengths(), lengths_before);
       EXPECT_GT(sim.cell().lengths()[1], minimum);
       EXPECT_LE(sim.cell().lengths()[1] * std::exp(-2.0e4 * sim.time_step()), minimum);
