@@ -24,7 +24,9 @@ class NumericalBlowUp : public std::runtime_error {
 /// Limits checked every health_interval steps (and on every observed step).
 struct HealthLimits {
   std::int64_t interval = 1000;  ///< steps between checks
-  double largest_overlap = 0.1;  ///< max allowed δ/(R_g+R_b)
+  /// Max allowed δ/(R_g+R_b). The paper's densest states (p/E = 0.02) have mean overlaps near
+  /// 0.02 and the largest several times that; beyond 0.3 the linear law means nothing.
+  double largest_overlap = 0.3;
   /// Allowed relative growth of kinetic + elastic energy between checks while the cell is not
   /// deformed and the contact law is unchanged (no work is done on the grains then).
   double energy_growth = 0.1;

@@ -73,12 +73,13 @@ TEST(BlowUp, NaNVelocityIsANumericalBlowUpEvenWhenANeighbourRebuildComesFirst) {
 
 TEST(BlowUp, OverlapBeyondTheLimitIsCaught) {
   const Material m;
-  for (double fraction : {0.05, 0.15}) {  // δ/(R_g + R_b) against the default limit 0.1
+  const double limit = HealthLimits{}.largest_overlap;
+  for (double fraction : {0.5 * limit, 1.5 * limit}) {  // δ/(R_g + R_b) against the default
     Eigen::Matrix3Xd c(3, 2);
     c.col(0) = Eigen::Vector3d(2.0 * D, 2.5 * D, 2.5 * D);
     c.col(1) = c.col(0) + Eigen::Vector3d((1.0 - fraction) * D, 0.0, 0.0);
     Simulation sim(Particles::at_rest(c, m), PeriodicCell(Eigen::Vector3d::Constant(5.0 * D)), m);
-    if (fraction < 0.1) {
+    if (fraction < limit) {
       const Observation o = sim.step_observed();
       EXPECT_NEAR(o.largest_overlap, fraction, 1e-9);
       continue;
@@ -90,7 +91,7 @@ TEST(BlowUp, OverlapBeyondTheLimitIsCaught) {
       EXPECT_EQ(e.step(), 0);
       const std::string what = e.what();
       EXPECT_NE(what.find("overlap"), std::string::npos) << what;
-      EXPECT_NE(what.find("0.15"), std::string::npos) << what;
+      EXPECT_NE(what.find("0.45"), std::string::npos) << what;  // 1.5 × the default 0.3
     }
   }
 }
