@@ -2,6 +2,7 @@
 /// jambench: throughput of the serial core on a packing (SPEC §6). One JSON line on stdout.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   double damping = 0.2;
   double skin = jam::core::SimulationOptions{}.skin;
   bool no_sort = false;
+  std::int64_t observe_every = 0;
   app.add_option("--packing", packing_path, "packing file (format of ../shared/bench/README.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -33,6 +35,9 @@ int main(int argc, char** argv) {
   app.add_option("--skin", skin, "neighbour-list skin as a fraction of the diameter")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-sort", no_sort, "do not reorder grains along the cell-list bins");
+  app.add_option("--observe-every", observe_every,
+                 "also observe (stress, Z, Z4, energies) every K steps, as a recording would")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -51,7 +56,19 @@ int main(int argc, char** argv) {
     simulation.set_strain_rate(Eigen::Vector3d(rate[0], rate[1], rate[2]));
 
     const auto start = std::chrono::steady_clock::now();
-    simulation.run(steps);
+    if (observe_every > 0) {
+      for (std::int64_t done = 0; done < steps;) {
+        const std::int64_t chunk = std::min(observe_every - 1, steps - done);
+        simulation.run(chunk);
+        done += chunk;
+        if (done < steps) {
+          simulation.step_observed();
+          ++done;
+        }
+      }
+    } else {
+      simulation.run(steps);
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // The state after the run, observed at the start of one further (untimed) step.
