@@ -14,6 +14,8 @@ add_library(jam_core
   io/state_file.cpp
   io/packing_file.cpp
   system/simulation.cpp
+  protocol/stages.cpp
+  protocol/job_runner.cpp
 )
 add_library(jam::core ALIAS jam_core)
 target_include_directories(jam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

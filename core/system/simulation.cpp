@@ -153,6 +153,13 @@ void Simulation::set_friction(double friction) {
   loaded_since_check_ = true;
 }
 
+void Simulation::set_health_limits(const HealthLimits& limits) {
+  if (limits.interval < 1 || !(limits.largest_overlap > 0.0) || !(limits.energy_growth >= 0.0)) {
+    throw std::invalid_argument("health limits: expected interval >= 1, overlap > 0, growth >= 0");
+  }
+  health_ = limits;
+}
+
 Particles& Simulation::mutable_particles() {
   loaded_since_check_ = true;
   return particles_;

@@ -50,6 +50,10 @@ class Simulation {
   void set_strain_rate(const Eigen::Vector3d& strain_rate);
   /// Sets μ; switching friction off drops the contact history. Re-checks the time step.
   void set_friction(double friction);
+  /// Limits of the blow-up checks in force.
+  const HealthLimits& health_limits() const { return health_; }
+  /// Replaces the limits (a relaxation from a heavily overlapped insertion allows larger overlaps).
+  void set_health_limits(const HealthLimits& limits);
   /// Grains, for a protocol that must change them (marks the state as loaded for the energy check).
   Particles& mutable_particles();
 

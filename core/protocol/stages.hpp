@@ -1,0 +1,86 @@
+#pragma once
+/// @file
+/// The stages of a specimen job (paper §3–5, SPEC §4), as plain parameter records.
+
+#include <cstdint>
+#include <string>
+#include <variant>
+
+namespace jam::core {
+
+/// Random insertion of N = round(φ_0·L³/V_grain) grains, overlaps allowed, in a cube of side L.
+struct InsertStage {
+  double solid_fraction = 0.5;  ///< φ_0 (0, 0.74)
+  double side = 4e-3;           ///< cube side L [m]
+  std::uint64_t seed = 1;       ///< positions are a pure function of the seed
+};
+
+/// How a relaxation removes energy.
+enum class RelaxMethod {
+  dynamic,  ///< the contact law's own dashpots; per-step displacement capped while overlaps are
+            ///< large
+};
+
+/// Relaxation at constant volume and a given friction until equilibrium.
+struct RelaxStage {
+  double friction = 0.0;
+  RelaxMethod method = RelaxMethod::dynamic;
+  /// Jammed equilibrium: a load-bearing network (grains left after rattler removal) with the mean
+  /// unbalanced-force ratio below this (PFC's customary 1e-5).
+  double force_ratio = 1e-5;
+  /// Unjammed equilibrium: no load-bearing network and the rms fluctuating speed per diameter
+  /// below this [1/s] (1/s: slower than the relative motion of the paper's 1/s loading).
+  double gas_speed_per_diameter = 1.0;
+  std::int64_t check_interval = 1000;   ///< steps between equilibrium checks
+  std::int64_t max_steps = 20'000'000;  ///< the stage ends with outcome "step_limit" beyond
+  /// While the largest overlap exceeds large_overlap (of the contact distance), no grain moves more
+  /// than displacement_cap·D per step (its fluctuating velocity is scaled down).
+  double large_overlap = 0.05;
+  double displacement_cap = 0.01;
+};
+
+/// Switches the friction coefficient (μ = 0, μ_0, 0.5 in the paper).
+struct SetFrictionStage {
+  double friction = 0.5;
+};
+
+/// Isotropic compression (rate > 0) or expansion (rate < 0) at a true strain rate per axis, until
+/// the first of the set targets is reached.
+struct IsotropicStage {
+  double strain_rate = 1.0;            ///< ε̇ per axis [1/s], compression positive
+  double target_solid_fraction = 0.0;  ///< stop when φ crosses it (0: unset)
+  double target_pressure = 0.0;        ///< stop when p/E crosses it, from either side (0: unset)
+  double target_strain = 0.0;  ///< stop at this |volumetric true strain| of the stage (0: unset)
+  std::int64_t check_interval = 100;  ///< steps between target checks
+  bool relax_after = false;           ///< then relax at constant volume and the current friction
+  RelaxStage relax;                   ///< how, when relax_after
+};
+
+/// Isochoric shear with intermediate principal strain-rate ratio b (SPEC §2).
+struct ShearStage {
+  double b = 0.0;                      ///< (ε̇_2 − ε̇_3)/(ε̇_1 − ε̇_3) in [0, 1]
+  double axial_rate = 1.0;             ///< ε̇_1 [1/s], compression positive
+  double minimum_axial_strain = 0.30;  ///< never stop before this ε_1 of the stage
+  double maximum_axial_strain = 0.60;  ///< always stop here
+  double window = 0.05;                ///< stationarity window in ε_1
+  double tolerance = 0.05;             ///< p and q within ±tolerance·mean over the window
+  std::int64_t check_interval = 1000;  ///< steps between stationarity checks
+};
+
+/// Keeps the full state under a name (what a shear job starts from).
+struct SaveStage {
+  std::string name = "specimen";
+};
+
+/// One stage of a job.
+using Stage =
+    std::variant<InsertStage, RelaxStage, SetFrictionStage, IsotropicStage, ShearStage, SaveStage>;
+
+/// The strain rates (compression positive) of isochoric shear with ratio b and axial rate ε̇_1:
+/// ε̇_3 = −ε̇_1(1+b)/(2−b), ε̇_2 = ε̇_1(2b−1)/(2−b).
+struct ShearRates {
+  double axial, intermediate, lateral;
+};
+ShearRates shear_rates(double b, double axial_rate);
+
+}  // namespace jam::core

@@ -1,0 +1,275 @@
+// Stages and the job runner on small specimens (a few hundred grains, seconds).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <numbers>
+#include <set>
+
+#include "io/state_file.hpp"
+#include "protocol/job_runner.hpp"
+
+using namespace jam::core;
+
+namespace {
+
+constexpr double kSide = 1.0e-3;  // 1 mm cube: about 200 grains at φ_0 = 0.55
+
+double grain_volume() {
+  return std::numbers::pi * std::pow(Material{}.diameter, 3) / 6.0;
+}
+
+RelaxStage quick_relax(double friction, std::int64_t max_steps) {
+  RelaxStage r;
+  r.friction = friction;
+  r.max_steps = max_steps;
+  r.check_interval = 500;
+  return r;
+}
+
+// Insert, relax frictionless, switch to μ = 0.5, relax, compress at 20/s to p' = 1e-3.
+Job preparation_job() {
+  Job job;
+  job.recording.strain_interval = 2e-4;
+  IsotropicStage compress;
+  compress.strain_rate = 20.0;
+  compress.target_pressure = 1e-3;
+  job.stages = {InsertStage{0.55, kSide, 11},
+                quick_relax(0.0, 60000),
+                SetFrictionStage{0.5},
+                quick_relax(0.5, 60000),
+                compress,
+                SaveStage{"dense"}};
+  return job;
+}
+
+const JobResult& prepared() {
+  static const JobResult result = [] {
+    JobRunner runner(preparation_job());
+    runner.run_to_end();
+    return runner.result();
+  }();
+  return result;
+}
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+void expect_same_rows(const std::vector<Row>& a, const std::vector<Row>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].step, b[k].step) << "row " << k;
+    EXPECT_EQ(a[k].stage, b[k].stage) << "row " << k;
+    EXPECT_TRUE(same_bits(a[k].pressure, b[k].pressure)) << "row " << k;
+    EXPECT_TRUE(same_bits(a[k].deviatoric, b[k].deviatoric)) << "row " << k;
+    EXPECT_TRUE(same_bits(a[k].kinetic_energy, b[k].kinetic_energy)) << "row " << k;
+    for (int c = 0; c < 6; ++c) {
+      EXPECT_TRUE(same_bits(a[k].stress[static_cast<std::size_t>(c)],
+                            b[k].stress[static_cast<std::size_t>(c)]))
+          << "row " << k;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(ShearRates, SumToZeroAndFollowB) {
+  for (double b : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    const ShearRates r = shear_rates(b, 1.0);
+    EXPECT_EQ(r.axial + r.intermediate + r.lateral, 0.0) << b;
+    EXPECT_NEAR((r.intermediate - r.lateral) / (r.axial - r.lateral), b, 1e-15);
+    EXPECT_NEAR(r.lateral, -(1.0 + b) / (2.0 - b), 1e-15);
+  }
+}
+
+TEST(Insert, HitsTheGrainCountAndSolidFractionAndIsSeeded) {
+  Job job;
+  job.stages = {InsertStage{0.6, kSide, 3}};
+  JobRunner a(job), b(job);
+  a.run_to_end();
+  b.run_to_end();
+  const auto n = a.simulation()->particles().size();
+  EXPECT_EQ(n, std::llround(0.6 * std::pow(kSide, 3) / grain_volume()));
+  EXPECT_NEAR(a.simulation()->particles().solid_volume() / std::pow(kSide, 3), 0.6,
+              0.5 * grain_volume() / std::pow(kSide, 3));
+  EXPECT_TRUE(a.simulation()->particles().position == b.simulation()->particles().position);
+  job.stages = {InsertStage{0.6, kSide, 4}};
+  JobRunner c(job);
+  c.run_to_end();
+  EXPECT_FALSE(a.simulation()->particles().position == c.simulation()->particles().position);
+  const Eigen::Matrix3Xd& x = a.simulation()->particles().position;
+  EXPECT_GE(x.minCoeff(), 0.0);
+  EXPECT_LT(x.maxCoeff(), kSide);
+}
+
+TEST(JobRunner, AStageListWithoutInsertNeedsAStartingSpecimen) {
+  Job job;
+  job.stages = {SetFrictionStage{0.5}};
+  EXPECT_THROW(JobRunner{job}, std::invalid_argument);
+  job.stages = {SetFrictionStage{0.5}, InsertStage{}};
+  EXPECT_THROW(JobRunner{job}, std::invalid_argument);
+}
+
+TEST(Relax, FrictionlessRelaxationOfAnOverlappedInsertionLeavesNoLargeOverlap) {
+  const JobResult& r = prepared();
+  ASSERT_GE(r.outcomes.size(), 2u);
+  EXPECT_EQ(r.outcomes[1].stage, "relax");
+  // The insertion starts with overlaps of a sizeable fraction of D; the relaxation removes them
+  // without a blow-up. The last row of the stage is its end.
+  const Row* first = nullptr;
+  const Row* last = nullptr;
+  for (const Row& row : r.rows) {
+    if (row.stage == 1) {
+      first = first ? first : &row;
+      last = &row;
+    }
+  }
+  ASSERT_NE(first, nullptr);
+  EXPECT_GT(first->pressure, 1e-2);  // heavily overlapped insertion
+  EXPECT_LT(last->pressure, 1e-6);   // a frictionless gas at φ = 0.55 carries no load
+  EXPECT_LT(last->non_rattler_coordination, 1e-12);
+}
+
+TEST(Isotropic, PressureIsZeroBeforeJammingAndRisesAfter) {
+  const JobResult& r = prepared();
+  std::vector<const Row*> rows;
+  for (const Row& row : r.rows) {
+    if (row.stage == 4) {
+      rows.push_back(&row);
+    }
+  }
+  ASSERT_GT(rows.size(), 10u);
+  // Solid fraction grows monotonically with the compression.
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_GT(rows[k]->solid_fraction, rows[k - 1]->solid_fraction);
+  }
+  EXPECT_LT(rows.front()->pressure, 1e-6);
+  EXPECT_GE(rows.back()->pressure, 1e-3);
+  EXPECT_EQ(r.outcomes[4].outcome, "target_pressure");
+  // Once the specimen carries 1e-4, pressure keeps rising within 10 % noise.
+  double highest = 0.0;
+  for (const Row* row : rows) {
+    if (highest > 1e-4) {
+      EXPECT_GT(row->pressure, 0.9 * highest);
+    }
+    highest = std::max(highest, row->pressure);
+  }
+  ASSERT_EQ(r.specimens.size(), 1u);
+  EXPECT_EQ(r.specimens[0].name, "dense");
+}
+
+TEST(Isotropic, ExpansionStopsAtTheTargetPressureFromAbove) {
+  const JobResult& r = prepared();
+  Job job;
+  job.recording.strain_interval = 1e-4;
+  IsotropicStage expand;
+  expand.strain_rate = -5.0;
+  expand.target_pressure = 4e-4;
+  expand.check_interval = 20;
+  job.stages = {expand};
+  JobRunner runner(job, r.specimens[0].state);
+  runner.run_to_end();
+  ASSERT_EQ(runner.result().outcomes.size(), 1u);
+  EXPECT_EQ(runner.result().outcomes[0].outcome, "target_pressure");
+  const Row& end = runner.result().rows.back();
+  EXPECT_LE(end.pressure, 4e-4);
+  EXPECT_NEAR(end.pressure, 4e-4, 0.1 * 4e-4);  // one check interval of unloading
+  EXPECT_GT(runner.result().rows.front().pressure, 4e-4);
+}
+
+TEST(Shear, KeepsTheVolumeAndTheBPathExactly) {
+  const JobResult& r = prepared();
+  Job job;
+  job.recording.strain_interval = 1e-3;
+  ShearStage shear;
+  shear.b = 0.3;
+  shear.axial_rate = 50.0;
+  shear.minimum_axial_strain = 0.01;
+  shear.maximum_axial_strain = 0.01;
+  shear.check_interval = 200;
+  job.stages = {shear};
+  const double volume_before =
+      PeriodicCell(r.specimens[0].state.reference_lengths, r.specimens[0].state.strain).volume();
+  JobRunner runner(job, r.specimens[0].state);
+  runner.run_to_end();
+  EXPECT_EQ(runner.result().outcomes[0].outcome, "maximum_strain");
+  const PeriodicCell& cell = runner.simulation()->cell();
+  EXPECT_NEAR(cell.volume() / volume_before - 1.0, 0.0, 1e-12);
+  const Eigen::Vector3d d = cell.strain() - r.specimens[0].state.strain;
+  EXPECT_GE(d[0], 0.01);
+  EXPECT_NEAR((d[1] - d[2]) / (d[0] - d[2]), 0.3, 1e-10);
+  // Rows are monotone in the axial strain and complete.
+  const auto& rows = runner.result().rows;
+  ASSERT_GT(rows.size(), 5u);
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_GT(rows[k].strain[0], rows[k - 1].strain[0]);
+    EXPECT_GT(rows[k].step, rows[k - 1].step);
+    EXPECT_TRUE(std::isfinite(rows[k].pressure) && std::isfinite(rows[k].deviatoric) &&
+                std::isfinite(rows[k].coordination) && std::isfinite(rows[k].kinetic_energy));
+    EXPECT_EQ(rows[k].friction, 0.5);
+  }
+}
+
+TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit) {
+  Job job;
+  job.recording.strain_interval = 2e-4;
+  IsotropicStage compress;
+  compress.strain_rate = 20.0;
+  compress.target_strain = 0.01;
+  compress.relax_after = true;
+  compress.relax = quick_relax(0.5, 2000);
+  ShearStage shear;
+  shear.axial_rate = 50.0;
+  shear.minimum_axial_strain = 0.002;
+  shear.maximum_axial_strain = 0.004;
+  shear.check_interval = 200;
+  job.stages = {InsertStage{0.58, kSide, 5},
+                quick_relax(0.0, 3000),
+                SetFrictionStage{0.5},
+                quick_relax(0.5, 3000),
+                compress,
+                shear,
+                SaveStage{"end"}};
+
+  JobRunner straight(job);
+  straight.run_to_end();
+
+  const std::string path =
+      (std::filesystem::path(testing::TempDir()) / "job_resume.jamstate").string();
+  JobState state = JobRunner(job).save();
+  int stops = 0;
+  std::set<std::int64_t> stages_stopped_in;
+  for (;;) {
+    JobRunner runner(job, state);
+    const bool done = runner.run(777);
+    state = runner.save();
+    if (done) {
+      break;
+    }
+    ++stops;
+    stages_stopped_in.insert(state.progress.stage);
+    if (state.simulation) {  // through the file, as a checkpoint would go
+      write_state_file(path, *state.simulation);
+      state.simulation = read_state_file(path);
+    }
+  }
+  EXPECT_GT(stops, 10);
+  // Stopped inside both relaxations, the compression (and its relaxation) and the shear.
+  EXPECT_EQ(stages_stopped_in, (std::set<std::int64_t>{1, 3, 4, 5}));
+  expect_same_rows(straight.result().rows, state.result.rows);
+  ASSERT_EQ(state.result.specimens.size(), 1u);
+  EXPECT_TRUE(straight.result().specimens[0].state.position ==
+              state.result.specimens[0].state.position);
+  EXPECT_TRUE(straight.result().specimens[0].state.velocity ==
+              state.result.specimens[0].state.velocity);
+  EXPECT_TRUE(straight.result().specimens[0].state.neighbors.tangential_spring ==
+              state.result.specimens[0].state.neighbors.tangential_spring);
+  ASSERT_EQ(straight.result().outcomes.size(), state.result.outcomes.size());
+  for (std::size_t k = 0; k < state.result.outcomes.size(); ++k) {
+    EXPECT_EQ(straight.result().outcomes[k].outcome, state.result.outcomes[k].outcome);
+    EXPECT_EQ(straight.result().outcomes[k].steps, state.result.outcomes[k].steps);
+  }
+}
