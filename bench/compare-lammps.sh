@@ -22,29 +22,31 @@
 #            trate leaves the face velocity at zero for the first two forces of a run.
 #   aligned  the same physics with LAMMPS driven through jambench's conventions (details in the
 #            input file), so that what remains is the force law: lever arm R (LAMMPS) against
-#            R − δ/2 (jambench), the rotated spring not rescaled to its length in LAMMPS, lab-frame
-#            against fluctuating velocities (O(ε̇·Δt)), the box linear in t within a segment of
-#            --segment steps (default 1000), and round-off amplified by the dynamics.
+#            R − δ/2 (jambench) in the spin term of v_t and in the torque, the rotated spring not
+#            rescaled to its length in LAMMPS, lab-frame against fluctuating velocities (terms of
+#            order ε̇·Δt), the box linear in t within a segment of --segment steps (default 1000),
+#            and round-off amplified by the dynamics (strongly once contacts slide and rearrange:
+#            beyond a strain of ~2e-4 here, or in the collapse of the packing at --mu 0).
 #   both     (default) runs both.
 #
 # Stress conventions. jambench: σ_ab = (1/V)·Σ_c f_a·r_b, f the force on the second grain, r the
 # branch from the first to the second, compressive positive, row-major. LAMMPS `compute pressure
 # NULL virial`: P_ab = (1/V)·Σ_pairs del_a·f_b with del = x_i − x_j and f the force on i, also
-# positive in compression (the sum of LAMMPS's per-atom `stress/atom`, which is −P·V per atom,
-# changes the sign: σ = −Σ stress/atom / V). Since f_on_j ⊗ (x_j − x_i) = f_on_i ⊗ (x_i − x_j),
+# positive in compression (LAMMPS's per-atom `stress/atom` has the other sign: it sums to −P·V,
+# so σ = −Σ stress/atom / V, transposed as below). Since f_on_j ⊗ (x_j − x_i) = f_on_i ⊗ (x_i − x_j),
 # σ = Pᵀ: no sign change, a transpose. LAMMPS reports only xy, xz, yz (= our σ_yx, σ_zx, σ_zy); the
 # other triangle is rebuilt from the total torque T of all grains: per contact
 # del × f = −(r/2R)·(τ_i + τ_j), so σ_xy = σ_yx + c·T_z/V, σ_xz = σ_zx − c·T_y/V,
 # σ_yz = σ_zy + c·T_x/V with c = ⟨r⟩/D = 1 − ⟨δ⟩/D (⟨δ⟩ from p; its error is ~1e-4 of the
-# antisymmetric part, itself ~1e-7 of p). p = tr σ/3, q = √(3·J₂) of the symmetric part.
+# antisymmetric part, itself a few 1e-7 of p). p = tr σ/3, q = √(3·J₂) of the symmetric part.
 #
 # A benchmark: it needs ../shared (not part of a clone) and lmp, and exits 2 when either is missing.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 shared="$top/../shared/bench"
-bench="$top/build/bin/jambench"
+bench=${JAMBENCH:-$top/build/bin/jambench}
 template="$top/bench/lammps/in.physics.lmp"
-lmp=${LMP:-lmp}
+lmp=${LMP:-lmp}  # LMP and JAMBENCH override the binaries
 
 usage() { sed -n '2,3p' "$0" | sed 's/^# //' >&2; exit 2; }
 [ $# -ge 2 ] || usage
