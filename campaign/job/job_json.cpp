@@ -1,0 +1,293 @@
+#include "job/job_json.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+
+namespace jam::campaign {
+
+namespace {
+
+using nlohmann::json;
+
+// Walks one JSON object, remembering its path and which keys were read, so that every error can
+// name the field and unknown keys are caught.
+class Fields {
+ public:
+  Fields(const json& object, std::string path, const std::string& source)
+      : object_(object), path_(std::move(path)), source_(source) {
+    if (!object_.is_object()) {
+      fail(path_, "an object");
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& at, const std::string& expected) const {
+    throw JobSpecError(source_ + ": " + (at.empty() ? "(top level)" : at) + ": expected " +
+                       expected);
+  }
+
+  bool has(const std::string& key) const { return object_.contains(key); }
+
+  double number(const std::string& key, double fallback, const std::function<bool(double)>& valid,
+                const std::string& expected) {
+    const json* v = take(key);
+    if (!v) {
+      return fallback;
+    }
+    if (!v->is_number()) {
+      fail(at(key), expected);
+    }
+    const double x = v->get<double>();
+    if (!std::isfinite(x) || !valid(x)) {
+      fail(at(key), expected);
+    }
+    return x;
+  }
+
+  std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lowest,
+                       const std::string& expected) {
+    const json* v = take(key);
+    if (!v) {
+      return fallback;
+    }
+    if (!v->is_number_integer() || v->get<std::int64_t>() < lowest) {
+      fail(at(key), expected);
+    }
+    return v->get<std::int64_t>();
+  }
+
+  bool boolean(const std::string& key, bool fallback) {
+    const json* v = take(key);
+    if (!v) {
+      return fallback;
+    }
+    if (!v->is_boolean()) {
+      fail(at(key), "true or false");
+    }
+    return v->get<bool>();
+  }
+
+  std::string text(const std::string& key, const std::string& fallback) {
+    const json* v = take(key);
+    if (!v) {
+      return fallback;
+    }
+    if (!v->is_string() || v->get<std::string>().empty()) {
+      fail(at(key), "a non-empty string");
+    }
+    return v->get<std::string>();
+  }
+
+  const json& required(const std::string& key, const std::string& expected) {
+    const json* v = take(key);
+    if (!v) {
+      fail(at(key), expected + " (missing)");
+    }
+    return *v;
+  }
+
+  Fields object(const std::string& key) {
+    static const json empty = json::object();
+    const json* v = take(key);
+    return Fields(v ? *v : empty, at(key), source_);
+  }
+
+  /// Throws for the first key that was never read.
+  void finish() const {
+    for (const auto& [key, value] : object_.items()) {
+      if (!read_.contains(key)) {
+        fail(at(key), "no such field here (unknown key)");
+      }
+    }
+  }
+
+  std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& source() const { return source_; }
+
+ private:
+  const json* take(const std::string& key) {
+    read_.insert(key);
+    const auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+
+  const json& object_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> read_;
+};
+
+const auto positive = [](double x) { return x > 0.0; };
+const auto non_negative = [](double x) { return x >= 0.0; };
+const auto unit_damping = [](double x) { return x >= 0.0 && x < 1.0; };
+
+core::Material parse_material(Fields f) {
+  core::Material m;
+  m.diameter = f.number("diameter", m.diameter, positive, "a positive diameter [m]");
+  m.density = f.number("density", m.density, positive, "a positive density [kg/m^3]");
+  m.young_modulus = f.number("young_modulus", m.young_modulus, positive, "a positive modulus [Pa]");
+  m.stiffness_ratio =
+      f.number("stiffness_ratio", m.stiffness_ratio, positive, "kappa = k_n/k_t > 0");
+  m.normal_damping =
+      f.number("normal_damping", m.normal_damping, unit_damping, "a damping ratio in [0, 1)");
+  m.tangential_damping = f.number("tangential_damping", m.tangential_damping, unit_damping,
+                                  "a damping ratio in [0, 1)");
+  m.friction = f.number("friction", m.friction, non_negative, "a friction coefficient >= 0");
+  m.no_tension = f.boolean("no_tension", m.no_tension);
+  f.finish();
+  return m;
+}
+
+core::RelaxStage parse_relax(Fields f, bool with_friction) {
+  core::RelaxStage r;
+  if (with_friction) {
+    r.friction = f.number("friction", r.friction, non_negative, "a friction coefficient >= 0");
+  }
+  const std::string method = f.text("method", "dynamic");
+  if (method != "dynamic") {
+    f.fail(f.at("method"), "\"dynamic\" (the only relaxation method so far)");
+  }
+  r.force_ratio = f.number("force_ratio", r.force_ratio, positive,
+                           "a positive unbalanced-force ratio (e.g. 1e-5)");
+  r.gas_speed_per_diameter = f.number("gas_speed_per_diameter", r.gas_speed_per_diameter,
+                                      positive, "a positive rms speed per diameter [1/s]");
+  r.check_interval = f.integer("check_interval", r.check_interval, 1, "an integer >= 1 [steps]");
+  r.max_steps = f.integer("max_steps", r.max_steps, 1, "an integer >= 1 [steps]");
+  r.large_overlap = f.number("large_overlap", r.large_overlap, positive,
+                             "a positive fraction of the contact distance");
+  r.displacement_cap = f.number("displacement_cap", r.displacement_cap, positive,
+                                "a positive fraction of the diameter per step");
+  f.finish();
+  return r;
+}
+
+core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source) {
+  Fields outer(entry, path, source);
+  if (entry.size() != 1) {
+    outer.fail(path, "an object with exactly one key naming the stage (insert, relax, "
+                     "set_friction, isotropic, shear, save)");
+  }
+  const std::string kind = entry.begin().key();
+  Fields f = outer.object(kind);
+  if (kind == "insert") {
+    core::InsertStage s;
+    s.solid_fraction = f.number("solid_fraction", s.solid_fraction,
+                                [](double x) { return x > 0.0 && x < 0.74; },
+                                "a solid fraction phi_0 in (0, 0.74)");
+    s.side = f.number("side", s.side, positive, "a positive cube side [m]");
+    s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, "a non-negative integer"));
+    f.finish();
+    return s;
+  }
+  if (kind == "relax") {
+    return parse_relax(std::move(f), true);
+  }
+  if (kind == "set_friction") {
+    core::SetFrictionStage s;
+    s.friction = f.number("friction", s.friction, non_negative, "a friction coefficient >= 0");
+    f.finish();
+    return s;
+  }
+  if (kind == "isotropic") {
+    core::IsotropicStage s;
+    s.strain_rate = f.number("strain_rate", s.strain_rate, [](double x) { return x != 0.0; },
+                             "a non-zero true strain rate per axis [1/s], > 0 compresses");
+    s.target_solid_fraction =
+        f.number("target_solid_fraction", 0.0, [](double x) { return x > 0.0 && x < 0.74; },
+                 "a solid fraction in (0, 0.74)");
+    s.target_pressure = f.number("target_pressure", 0.0, positive, "a positive p/E");
+    s.target_strain = f.number("target_strain", 0.0, positive, "a positive volumetric strain");
+    if (s.target_solid_fraction == 0.0 && s.target_pressure == 0.0 && s.target_strain == 0.0) {
+      f.fail(path + "." + kind,
+             "at least one of target_solid_fraction, target_pressure, target_strain");
+    }
+    s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+    if (f.has("relax_after")) {
+      s.relax_after = true;
+      s.relax = parse_relax(f.object("relax_after"), false);
+    }
+    f.finish();
+    return s;
+  }
+  if (kind == "shear") {
+    core::ShearStage s;
+    s.b = f.number("b", s.b, [](double x) { return x >= 0.0 && x <= 1.0; },
+                   "an intermediate principal strain-rate ratio b in [0, 1]");
+    s.axial_rate = f.number("axial_rate", s.axial_rate, positive, "a positive rate [1/s]");
+    s.minimum_axial_strain = f.number("minimum_axial_strain", s.minimum_axial_strain,
+                                      non_negative, "a strain >= 0");
+    s.maximum_axial_strain =
+        f.number("maximum_axial_strain", s.maximum_axial_strain,
+                 [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
+                 "a strain > 0, not below minimum_axial_strain");
+    s.window = f.number("window", s.window, positive, "a positive strain window");
+    s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
+    s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+    f.finish();
+    return s;
+  }
+  if (kind == "save") {
+    core::SaveStage s;
+    s.name = f.text("name", s.name);
+    f.finish();
+    return s;
+  }
+  outer.fail(path + "." + kind,
+             "a stage named insert, relax, set_friction, isotropic, shear or save");
+}
+
+}  // namespace
+
+core::Job parse_job(const json& description, const std::string& source) {
+  Fields top(description, "", source);
+  core::Job job;
+  job.material = parse_material(top.object("material"));
+
+  Fields step = top.object("time_step");
+  job.options.time_step = step.number("fixed", 0.0, positive, "a positive time step [s]");
+  job.options.safety_factor =
+      step.number("safety_factor", job.options.safety_factor,
+                  [](double x) { return x > 0.0 && x <= 1.0; }, "a fraction of the limit in (0, 1]");
+  job.options.force_time_step = step.boolean("force", false);
+  step.finish();
+
+  Fields neighbours = top.object("neighbor");
+  job.options.skin = neighbours.number("skin", job.options.skin, non_negative,
+                                       "a skin >= 0 as a fraction of the diameter");
+  job.options.spatial_sort = neighbours.boolean("spatial_sort", job.options.spatial_sort);
+  neighbours.finish();
+
+  Fields recording = top.object("recording");
+  job.recording.strain_interval = recording.number("strain_interval", job.recording.strain_interval,
+                                                   non_negative, "a strain interval >= 0");
+  job.recording.time_interval = recording.number("time_interval", job.recording.time_interval,
+                                                 non_negative, "a time interval >= 0 [s]");
+  recording.finish();
+
+  const json& stages = top.required("stages", "a non-empty array of stages");
+  if (!stages.is_array() || stages.empty()) {
+    top.fail("stages", "a non-empty array of stages");
+  }
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    job.stages.push_back(parse_stage(stages[k], "stages[" + std::to_string(k) + "]", source));
+  }
+  top.finish();
+  return job;
+}
+
+core::Job read_job_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw JobSpecError(path + ": cannot open the job file");
+  }
+  json description;
+  try {
+    description = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw JobSpecError(path + ": not valid JSON: " + e.what());
+  }
+  return parse_job(description, path);
+}
+
+}  // namespace jam::campaign

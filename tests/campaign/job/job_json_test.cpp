@@ -1,0 +1,108 @@
+// Job descriptions from JSON: a valid one parses to the stages it names; every bad field is
+// reported with the file and its JSON path.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "job/job_json.hpp"
+
+using jam::campaign::JobSpecError;
+using jam::campaign::parse_job;
+using nlohmann::json;
+
+namespace {
+
+json valid_job() {
+  return json::parse(R"({
+    "material": {"friction": 0.0, "normal_damping": 0.2},
+    "time_step": {"safety_factor": 0.15},
+    "recording": {"strain_interval": 5e-4},
+    "stages": [
+      {"insert": {"solid_fraction": 0.5233, "side": 4e-3, "seed": 42}},
+      {"relax": {"friction": 0.0, "force_ratio": 1e-5, "max_steps": 100000}},
+      {"set_friction": {"friction": 0.5}},
+      {"isotropic": {"strain_rate": 1.0, "target_pressure": 0.02,
+                     "relax_after": {"force_ratio": 1e-5}}},
+      {"shear": {"b": 0.5, "axial_rate": 1.0, "maximum_axial_strain": 0.5}},
+      {"save": {"name": "critical"}}
+    ]
+  })");
+}
+
+// The message of the JobSpecError the description raises ("" when it parses).
+std::string error_of(const json& description) {
+  try {
+    parse_job(description, "job.json");
+  } catch (const JobSpecError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(JobJson, AValidJobParsesToItsStages) {
+  const jam::core::Job job = parse_job(valid_job(), "job.json");
+  ASSERT_EQ(job.stages.size(), 6u);
+  const auto& insert = std::get<jam::core::InsertStage>(job.stages[0]);
+  EXPECT_EQ(insert.solid_fraction, 0.5233);
+  EXPECT_EQ(insert.seed, 42u);
+  const auto& isotropic = std::get<jam::core::IsotropicStage>(job.stages[3]);
+  EXPECT_EQ(isotropic.target_pressure, 0.02);
+  EXPECT_TRUE(isotropic.relax_after);
+  EXPECT_EQ(std::get<jam::core::ShearStage>(job.stages[4]).b, 0.5);
+  EXPECT_EQ(std::get<jam::core::SaveStage>(job.stages[5]).name, "critical");
+  EXPECT_EQ(job.material.friction, 0.0);
+  EXPECT_EQ(job.material.young_modulus, 0.5e9);  // default from SPEC §1
+  EXPECT_EQ(job.options.safety_factor, 0.15);
+  EXPECT_EQ(job.recording.strain_interval, 5e-4);
+}
+
+TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
+  struct Case {
+    std::function<void(json&)> spoil;
+    std::string path;
+  };
+  const std::vector<Case> cases = {
+      {[](json& j) { j["stages"][0]["insert"]["solid_fraction"] = 0.8; },
+       "stages[0].insert.solid_fraction"},
+      {[](json& j) { j["stages"][0]["insert"]["solid_fraction"] = "dense"; },
+       "stages[0].insert.solid_fraction"},
+      {[](json& j) { j["stages"][4]["shear"]["b"] = 1.5; }, "stages[4].shear.b"},
+      {[](json& j) { j["stages"][3]["isotropic"]["strain_rate"] = 0.0; },
+       "stages[3].isotropic.strain_rate"},
+      {[](json& j) { j["stages"][1]["relax"]["force_ratio"] = -1.0; },
+       "stages[1].relax.force_ratio"},
+      {[](json& j) { j["stages"][1]["relax"]["max_steps"] = 2.5; }, "stages[1].relax.max_steps"},
+      {[](json& j) { j["material"]["young_modulus"] = -5.0; }, "material.young_modulus"},
+      {[](json& j) { j["material"]["frictoin"] = 0.5; }, "material.frictoin"},
+      {[](json& j) { j["stages"][2]["set_friction"]["mu"] = 0.5; }, "stages[2].set_friction.mu"},
+      {[](json& j) { j["stages"][5] = json{{"shake", json::object()}}; }, "stages[5].shake"},
+      {[](json& j) { j["stages"] = json::array(); }, "stages"},
+      {[](json& j) { j.erase("stages"); }, "stages"},
+      {[](json& j) { j["colour"] = "blue"; }, "colour"},
+      {[](json& j) { j["stages"][3]["isotropic"].erase("target_pressure"); },
+       "stages[3].isotropic"},
+  };
+  for (const Case& c : cases) {
+    json j = valid_job();
+    c.spoil(j);
+    const std::string message = error_of(j);
+    EXPECT_NE(message.find("job.json: " + c.path + ": expected"), std::string::npos)
+        << c.path << " -> " << message;
+  }
+}
+
+TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {
+  const auto path = std::filesystem::path(testing::TempDir()) / "broken-job.json";
+  std::ofstream(path) << "{ \"stages\": [ ";
+  try {
+    jam::campaign::read_job_file(path.string());
+    FAIL() << "a truncated file was accepted";
+  } catch (const JobSpecError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(jam::campaign::read_job_file("/nonexistent/job.json"), JobSpecError);
+}
