@@ -22,8 +22,8 @@ void write_rows(const std::filesystem::path& path, const std::vector<jam::core::
          "unbalanced_force_ratio,friction,stage\n";
   out << std::setprecision(17);
   for (const auto& r : rows) {
-    out << r.step << ',' << r.time << ',' << r.strain[0] << ',' << r.strain[1] << ','
-        << r.strain[2] << ',' << r.solid_fraction;
+    out << r.step << ',' << r.time << ',' << r.strain[0] << ',' << r.strain[1] << ',' << r.strain[2]
+        << ',' << r.solid_fraction;
     for (double s : r.stress) {
       out << ',' << s;
     }

@@ -150,8 +150,8 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
   }
   r.force_ratio = f.number("force_ratio", r.force_ratio, positive,
                            "a positive unbalanced-force ratio (e.g. 1e-5)");
-  r.gas_speed_per_diameter = f.number("gas_speed_per_diameter", r.gas_speed_per_diameter,
-                                      positive, "a positive rms speed per diameter [1/s]");
+  r.gas_speed_per_diameter = f.number("gas_speed_per_diameter", r.gas_speed_per_diameter, positive,
+                                      "a positive rms speed per diameter [1/s]");
   r.check_interval = f.integer("check_interval", r.check_interval, 1, "an integer >= 1 [steps]");
   r.max_steps = f.integer("max_steps", r.max_steps, 1, "an integer >= 1 [steps]");
   r.large_overlap = f.number("large_overlap", r.large_overlap, positive,
@@ -165,16 +165,17 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
 core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source) {
   Fields outer(entry, path, source);
   if (entry.size() != 1) {
-    outer.fail(path, "an object with exactly one key naming the stage (insert, relax, "
-                     "set_friction, isotropic, shear, save)");
+    outer.fail(path,
+               "an object with exactly one key naming the stage (insert, relax, "
+               "set_friction, isotropic, shear, save)");
   }
   const std::string kind = entry.begin().key();
   Fields f = outer.object(kind);
   if (kind == "insert") {
     core::InsertStage s;
-    s.solid_fraction = f.number("solid_fraction", s.solid_fraction,
-                                [](double x) { return x > 0.0 && x < 0.74; },
-                                "a solid fraction phi_0 in (0, 0.74)");
+    s.solid_fraction = f.number(
+        "solid_fraction", s.solid_fraction, [](double x) { return x > 0.0 && x < 0.74; },
+        "a solid fraction phi_0 in (0, 0.74)");
     s.side = f.number("side", s.side, positive, "a positive cube side [m]");
     s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, "a non-negative integer"));
     f.finish();
@@ -191,11 +192,12 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
   }
   if (kind == "isotropic") {
     core::IsotropicStage s;
-    s.strain_rate = f.number("strain_rate", s.strain_rate, [](double x) { return x != 0.0; },
-                             "a non-zero true strain rate per axis [1/s], > 0 compresses");
-    s.target_solid_fraction =
-        f.number("target_solid_fraction", 0.0, [](double x) { return x > 0.0 && x < 0.74; },
-                 "a solid fraction in (0, 0.74)");
+    s.strain_rate = f.number(
+        "strain_rate", s.strain_rate, [](double x) { return x != 0.0; },
+        "a non-zero true strain rate per axis [1/s], > 0 compresses");
+    s.target_solid_fraction = f.number(
+        "target_solid_fraction", 0.0, [](double x) { return x > 0.0 && x < 0.74; },
+        "a solid fraction in (0, 0.74)");
     s.target_pressure = f.number("target_pressure", 0.0, positive, "a positive p/E");
     s.target_strain = f.number("target_strain", 0.0, positive, "a positive volumetric strain");
     if (s.target_solid_fraction == 0.0 && s.target_pressure == 0.0 && s.target_strain == 0.0) {
@@ -212,15 +214,16 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
   }
   if (kind == "shear") {
     core::ShearStage s;
-    s.b = f.number("b", s.b, [](double x) { return x >= 0.0 && x <= 1.0; },
-                   "an intermediate principal strain-rate ratio b in [0, 1]");
+    s.b = f.number(
+        "b", s.b, [](double x) { return x >= 0.0 && x <= 1.0; },
+        "an intermediate principal strain-rate ratio b in [0, 1]");
     s.axial_rate = f.number("axial_rate", s.axial_rate, positive, "a positive rate [1/s]");
-    s.minimum_axial_strain = f.number("minimum_axial_strain", s.minimum_axial_strain,
-                                      non_negative, "a strain >= 0");
-    s.maximum_axial_strain =
-        f.number("maximum_axial_strain", s.maximum_axial_strain,
-                 [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
-                 "a strain > 0, not below minimum_axial_strain");
+    s.minimum_axial_strain =
+        f.number("minimum_axial_strain", s.minimum_axial_strain, non_negative, "a strain >= 0");
+    s.maximum_axial_strain = f.number(
+        "maximum_axial_strain", s.maximum_axial_strain,
+        [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
+        "a strain > 0, not below minimum_axial_strain");
     s.window = f.number("window", s.window, positive, "a positive strain window");
     s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
     s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
@@ -246,9 +249,9 @@ core::Job parse_job(const json& description, const std::string& source) {
 
   Fields step = top.object("time_step");
   job.options.time_step = step.number("fixed", 0.0, positive, "a positive time step [s]");
-  job.options.safety_factor =
-      step.number("safety_factor", job.options.safety_factor,
-                  [](double x) { return x > 0.0 && x <= 1.0; }, "a fraction of the limit in (0, 1]");
+  job.options.safety_factor = step.number(
+      "safety_factor", job.options.safety_factor, [](double x) { return x > 0.0 && x <= 1.0; },
+      "a fraction of the limit in (0, 1]");
   job.options.force_time_step = step.boolean("force", false);
   step.finish();
 

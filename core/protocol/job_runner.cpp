@@ -148,12 +148,6 @@ bool JobRunner::run_insert(const InsertStage& stage) {
   return true;
 }
 
-Observation JobRunner::observe_after(std::int64_t steps) {
-  Simulation& sim = specimen();
-  sim.run(steps - 1);
-  return sim.step_observed();
-}
-
 void JobRunner::record(const Observation& o, bool force) {
   const double moved = (o.strain - progress_.last_row_strain).cwiseAbs().maxCoeff();
   const Recording& rec = job_.recording;
@@ -210,6 +204,43 @@ void cap_displacements(Particles& p, double cap, double dt) {
 
 }  // namespace
 
+Observation JobRunner::open_stage(std::int64_t& budget) {
+  const Observation o = specimen().step_observed();
+  ++progress_.steps_in_stage;
+  --budget;
+  ++result_.steps;
+  progress_.started = true;
+  progress_.start_strain = o.strain;
+  return o;
+}
+
+std::optional<Observation> JobRunner::advance_to_check(std::int64_t interval, std::int64_t& budget,
+                                                       double cap) {
+  Simulation& sim = specimen();
+  const std::int64_t chunk = steps_to_check(progress_.steps_in_stage, interval, budget);
+  const bool reaches_check = (progress_.steps_in_stage + chunk) % interval == 0;
+  std::optional<Observation> checked;
+  if (cap > 0.0) {  // step by step, capping each grain's displacement
+    for (std::int64_t s = 0; s < chunk; ++s) {
+      if (reaches_check && s == chunk - 1) {
+        checked = sim.step_observed();
+      } else {
+        sim.run(1);
+      }
+      cap_displacements(sim.mutable_particles(), cap, sim.time_step());
+    }
+  } else {
+    sim.run(reaches_check ? chunk - 1 : chunk);
+    if (reaches_check) {
+      checked = sim.step_observed();
+    }
+  }
+  progress_.steps_in_stage += chunk;
+  budget -= chunk;
+  result_.steps += chunk;
+  return checked;
+}
+
 bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const char* name) {
   Simulation& sim = specimen();
   const double cap = stage.displacement_cap * job_.material.diameter;
@@ -219,36 +250,13 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     HealthLimits relaxed = sim.health_limits();
     relaxed.largest_overlap = std::max(relaxed.largest_overlap, 1.0);
     sim.set_health_limits(relaxed);
-    const Observation o = sim.step_observed();
-    ++progress_.steps_in_stage;
-    --budget;
-    ++result_.steps;
+    const Observation o = open_stage(budget);
     progress_.capped = o.largest_overlap > stage.large_overlap;
-    progress_.started = true;
     record(o, true);
   }
   while (budget > 0) {
-    const std::int64_t chunk =
-        steps_to_check(progress_.steps_in_stage, stage.check_interval, budget);
-    const bool reaches_check = (progress_.steps_in_stage + chunk) % stage.check_interval == 0;
-    std::optional<Observation> checked;
-    if (progress_.capped) {
-      for (std::int64_t s = 0; s < chunk; ++s) {
-        if (reaches_check && s == chunk - 1) {
-          checked = sim.step_observed();
-        } else {
-          sim.run(1);
-        }
-        cap_displacements(sim.mutable_particles(), cap, sim.time_step());
-      }
-    } else if (reaches_check) {
-      checked = observe_after(chunk);
-    } else {
-      sim.run(chunk);
-    }
-    progress_.steps_in_stage += chunk;
-    budget -= chunk;
-    result_.steps += chunk;
+    const std::optional<Observation> checked =
+        advance_to_check(stage.check_interval, budget, progress_.capped ? cap : 0.0);
     if (!checked) {
       continue;
     }
@@ -288,29 +296,13 @@ bool JobRunner::run_isotropic(const IsotropicStage& stage, std::int64_t& budget)
   }
   if (!progress_.started) {
     sim.set_strain_rate(Eigen::Vector3d::Constant(stage.strain_rate));
-    const Observation o = sim.step_observed();
-    ++progress_.steps_in_stage;
-    --budget;
-    ++result_.steps;
-    progress_.started = true;
-    progress_.start_strain = o.strain;
+    const Observation o = open_stage(budget);
     progress_.pressure_side =
         o.invariants.mean / job_.material.young_modulus - stage.target_pressure;
     record(o, true);
   }
   while (budget > 0) {
-    const std::int64_t chunk =
-        steps_to_check(progress_.steps_in_stage, stage.check_interval, budget);
-    const bool reaches_check = (progress_.steps_in_stage + chunk) % stage.check_interval == 0;
-    std::optional<Observation> checked;
-    if (reaches_check) {
-      checked = observe_after(chunk);
-    } else {
-      sim.run(chunk);
-    }
-    progress_.steps_in_stage += chunk;
-    budget -= chunk;
-    result_.steps += chunk;
+    const std::optional<Observation> checked = advance_to_check(stage.check_interval, budget);
     if (!checked) {
       continue;
     }
@@ -354,27 +346,11 @@ bool JobRunner::run_shear(const ShearStage& stage, std::int64_t& budget) {
   if (!progress_.started) {
     const ShearRates rates = shear_rates(stage.b, stage.axial_rate);
     sim.set_strain_rate(Eigen::Vector3d(rates.axial, rates.intermediate, rates.lateral));
-    const Observation o = sim.step_observed();
-    ++progress_.steps_in_stage;
-    --budget;
-    ++result_.steps;
-    progress_.started = true;
-    progress_.start_strain = o.strain;
+    const Observation o = open_stage(budget);
     record(o, true);
   }
   while (budget > 0) {
-    const std::int64_t chunk =
-        steps_to_check(progress_.steps_in_stage, stage.check_interval, budget);
-    const bool reaches_check = (progress_.steps_in_stage + chunk) % stage.check_interval == 0;
-    std::optional<Observation> checked;
-    if (reaches_check) {
-      checked = observe_after(chunk);
-    } else {
-      sim.run(chunk);
-    }
-    progress_.steps_in_stage += chunk;
-    budget -= chunk;
-    result_.steps += chunk;
+    const std::optional<Observation> checked = advance_to_check(stage.check_interval, budget);
     if (!checked) {
       continue;
     }

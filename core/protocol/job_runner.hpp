@@ -64,7 +64,9 @@ class JobRunner {
   bool run_relax(const RelaxStage& stage, std::int64_t& budget, const char* name);
   bool run_isotropic(const IsotropicStage& stage, std::int64_t& budget);
   bool run_shear(const ShearStage& stage, std::int64_t& budget);
-  Observation observe_after(std::int64_t steps);
+  Observation open_stage(std::int64_t& budget);
+  std::optional<Observation> advance_to_check(std::int64_t interval, std::int64_t& budget,
+                                              double cap = 0.0);
   void record(const Observation& o, bool force);
   void end_stage(const char* name, const std::string& outcome);
   Simulation& specimen();

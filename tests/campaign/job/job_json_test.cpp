@@ -79,7 +79,10 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
       {[](json& j) { j["material"]["young_modulus"] = -5.0; }, "material.young_modulus"},
       {[](json& j) { j["material"]["frictoin"] = 0.5; }, "material.frictoin"},
       {[](json& j) { j["stages"][2]["set_friction"]["mu"] = 0.5; }, "stages[2].set_friction.mu"},
-      {[](json& j) { j["stages"][5] = json{{"shake", json::object()}}; }, "stages[5].shake"},
+      {[](json& j) {
+         j["stages"][5] = json{{"shake", json::object()}};
+       },
+       "stages[5].shake"},
       {[](json& j) { j["stages"] = json::array(); }, "stages"},
       {[](json& j) { j.erase("stages"); }, "stages"},
       {[](json& j) { j["colour"] = "blue"; }, "colour"},
