@@ -145,9 +145,16 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
     r.friction = f.number("friction", r.friction, non_negative, "a friction coefficient >= 0");
   }
   const std::string method = f.text("method", "dynamic");
-  if (method != "dynamic") {
-    f.fail(f.at("method"), "\"dynamic\" (the only relaxation method so far)");
+  if (method == "dynamic") {
+    r.method = core::RelaxMethod::dynamic;
+  } else if (method == "viscous") {
+    r.method = core::RelaxMethod::viscous;
+  } else if (method == "fire") {
+    r.method = core::RelaxMethod::fire;
+  } else {
+    f.fail(f.at("method"), "one of \"dynamic\", \"viscous\", \"fire\"");
   }
+  r.viscous_rate = f.number("viscous_rate", r.viscous_rate, positive, "a positive drag rate [1/s]");
   r.force_ratio = f.number("force_ratio", r.force_ratio, positive,
                            "a positive unbalanced-force ratio (e.g. 1e-5)");
   r.gas_speed_per_diameter = f.number("gas_speed_per_diameter", r.gas_speed_per_diameter, positive,

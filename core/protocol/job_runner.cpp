@@ -214,20 +214,20 @@ Observation JobRunner::open_stage(std::int64_t& budget) {
   return o;
 }
 
-std::optional<Observation> JobRunner::advance_to_check(std::int64_t interval, std::int64_t& budget,
-                                                       double cap) {
+std::optional<Observation> JobRunner::advance_to_check(
+    std::int64_t interval, std::int64_t& budget, const std::function<void()>& after_each_step) {
   Simulation& sim = specimen();
   const std::int64_t chunk = steps_to_check(progress_.steps_in_stage, interval, budget);
   const bool reaches_check = (progress_.steps_in_stage + chunk) % interval == 0;
   std::optional<Observation> checked;
-  if (cap > 0.0) {  // step by step, capping each grain's displacement
+  if (after_each_step) {  // step by step
     for (std::int64_t s = 0; s < chunk; ++s) {
       if (reaches_check && s == chunk - 1) {
         checked = sim.step_observed();
       } else {
         sim.run(1);
       }
-      cap_displacements(sim.mutable_particles(), cap, sim.time_step());
+      after_each_step();
     }
   } else {
     sim.run(reaches_check ? chunk - 1 : chunk);
@@ -239,6 +239,30 @@ std::optional<Observation> JobRunner::advance_to_check(std::int64_t interval, st
   budget -= chunk;
   result_.steps += chunk;
   return checked;
+}
+
+void JobRunner::fire_step() {
+  // Standard FIRE constants; the time step stays fixed.
+  constexpr double kMixingStart = 0.1, kMixingDecay = 0.99;
+  constexpr std::int64_t kDelay = 5;
+  Particles& p = specimen().mutable_particles();
+  const double power = (p.force.array() * p.velocity.array()).sum();
+  if (power > 0.0) {
+    const double speed = p.velocity.norm();
+    const double push = p.force.norm();
+    if (push > 0.0) {
+      p.velocity = (1.0 - progress_.fire_mixing) * p.velocity +
+                   (progress_.fire_mixing * speed / push) * p.force;
+    }
+    if (++progress_.fire_uphill_free > kDelay) {
+      progress_.fire_mixing *= kMixingDecay;
+    }
+  } else {
+    p.velocity.setZero();
+    p.spin.setZero();
+    progress_.fire_mixing = kMixingStart;
+    progress_.fire_uphill_free = 0;
+  }
 }
 
 bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const char* name) {
@@ -255,8 +279,22 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     record(o, true);
   }
   while (budget > 0) {
-    const std::optional<Observation> checked =
-        advance_to_check(stage.check_interval, budget, progress_.capped ? cap : 0.0);
+    const double drag = std::exp(-stage.viscous_rate * sim.time_step());
+    const std::function<void()> after_each_step = [&] {
+      if (stage.method == RelaxMethod::fire) {
+        fire_step();
+      } else if (stage.method == RelaxMethod::viscous) {
+        Particles& p = sim.mutable_particles();
+        p.velocity *= drag;
+        p.spin *= drag;
+      }
+      if (progress_.capped) {
+        cap_displacements(sim.mutable_particles(), cap, sim.time_step());
+      }
+    };
+    const bool per_step = progress_.capped || stage.method != RelaxMethod::dynamic;
+    const std::optional<Observation> checked = advance_to_check(
+        stage.check_interval, budget, per_step ? after_each_step : std::function<void()>{});
     if (!checked) {
       continue;
     }
@@ -279,6 +317,10 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     }
     if (!outcome.empty()) {
       record(o, true);
+      if (stage.method == RelaxMethod::fire) {  // a minimiser's velocities mean nothing
+        sim.mutable_particles().velocity.setZero();
+        sim.mutable_particles().spin.setZero();
+      }
       HealthLimits restored = sim.health_limits();
       restored.largest_overlap = progress_.restore_overlap_limit;
       sim.set_health_limits(restored);

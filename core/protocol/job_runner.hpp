@@ -3,6 +3,7 @@
 /// Runs one job's stages on a Simulation, records rows, and can stop after any step and resume.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,8 @@ struct StageProgress {
   std::int64_t phase = 0;              ///< isotropic: 0 loading, 1 relaxing after
   double pressure_side = 0.0;          ///< isotropic: sign of p' − target at the stage start
   bool capped = true;                  ///< relax: displacement cap in force
+  double fire_mixing = 0.1;            ///< relax, FIRE: α
+  std::int64_t fire_uphill_free = 0;   ///< relax, FIRE: steps since the power was last ≤ 0
   double restore_overlap_limit = 0.0;  ///< relax: health limit to restore at the end
   Eigen::Vector3d start_strain = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_row_strain = Eigen::Vector3d::Zero();
@@ -66,7 +69,8 @@ class JobRunner {
   bool run_shear(const ShearStage& stage, std::int64_t& budget);
   Observation open_stage(std::int64_t& budget);
   std::optional<Observation> advance_to_check(std::int64_t interval, std::int64_t& budget,
-                                              double cap = 0.0);
+                                              const std::function<void()>& after_each_step = {});
+  void fire_step();
   void record(const Observation& o, bool force);
   void end_stage(const char* name, const std::string& outcome);
   Simulation& specimen();

@@ -17,8 +17,16 @@ struct InsertStage {
 
 /// How a relaxation removes energy.
 enum class RelaxMethod {
-  dynamic,  ///< the contact law's own dashpots; per-step displacement capped while overlaps are
-            ///< large
+  /// The contact law's own dashpots only, as in the paper's "left to reach equilibrium";
+  /// velocities are kept at the end.
+  dynamic,
+  /// Dashpots plus a global drag: fluctuating velocities and spins decay as exp(−viscous_rate·t)
+  /// between contacts too; velocities are kept at the end.
+  viscous,
+  /// FIRE energy minimisation (Bitzek et al., PRL 97:170201, 2006) at the fixed time step (no
+  /// step adaptation): velocities are mixed towards the forces while power F·v is positive and
+  /// zeroed when it is not; velocities and spins are zeroed at the end.
+  fire,
 };
 
 /// Relaxation at constant volume and a given friction until equilibrium.
@@ -37,6 +45,7 @@ struct RelaxStage {
   /// than displacement_cap·D per step (its fluctuating velocity is scaled down).
   double large_overlap = 0.05;
   double displacement_cap = 0.01;
+  double viscous_rate = 1e4;  ///< viscous: drag rate [1/s]
 };
 
 /// Switches the friction coefficient (μ = 0, μ_0, 0.5 in the paper).

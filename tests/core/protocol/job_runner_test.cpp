@@ -273,3 +273,48 @@ TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit)
     EXPECT_EQ(straight.result().outcomes[k].steps, state.result.outcomes[k].steps);
   }
 }
+
+TEST(Relax, ViscousAndFireRelaxationsOfAnInsertionEndWithoutOverlapsAndFireAtRest) {
+  for (RelaxMethod method : {RelaxMethod::viscous, RelaxMethod::fire}) {
+    Job job;
+    RelaxStage relax = quick_relax(0.0, 200000);
+    relax.method = method;
+    job.stages = {InsertStage{0.55, kSide, 11}, relax};
+    JobRunner runner(job);
+    runner.run_to_end();
+    const StageOutcome& end = runner.result().outcomes.back();
+    EXPECT_EQ(end.outcome, "unjammed") << static_cast<int>(method);
+    EXPECT_LT(end.steps, 200000) << static_cast<int>(method);
+    EXPECT_LT(runner.result().rows.back().pressure, 1e-6) << static_cast<int>(method);
+    if (method == RelaxMethod::fire) {
+      EXPECT_TRUE(runner.simulation()->particles().velocity.isZero(0.0));
+      EXPECT_TRUE(runner.simulation()->particles().spin.isZero(0.0));
+    }
+  }
+}
+
+TEST(JobRunner, FireAndViscousRelaxationsResumeBitForBit) {
+  Job job;
+  RelaxStage fire = quick_relax(0.0, 4000);
+  fire.method = RelaxMethod::fire;
+  RelaxStage viscous = quick_relax(0.5, 4000);
+  viscous.method = RelaxMethod::viscous;
+  job.recording.time_interval = 1e-6;
+  job.stages = {InsertStage{0.6, kSide, 9}, fire, viscous};
+  JobRunner straight(job);
+  straight.run_to_end();
+  JobState state = JobRunner(job).save();
+  std::set<std::int64_t> stages_stopped_in;
+  while (true) {
+    JobRunner runner(job, state);
+    const bool done = runner.run(101);
+    state = runner.save();
+    if (done) {
+      break;
+    }
+    stages_stopped_in.insert(state.progress.stage);
+  }
+  EXPECT_EQ(stages_stopped_in, (std::set<std::int64_t>{1, 2}));
+  expect_same_rows(straight.result().rows, state.result.rows);
+  EXPECT_TRUE(straight.save().simulation->velocity == state.simulation->velocity);
+}
