@@ -334,7 +334,7 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
 bool JobRunner::run_isotropic(const IsotropicStage& stage, std::int64_t& budget) {
   Simulation& sim = specimen();
   if (progress_.phase == 1) {
-    return run_relax(stage.relax, budget, "isotropic");
+    return run_relax(stage.relax, budget, "isotropic_relax");
   }
   if (!progress_.started) {
     sim.set_strain_rate(Eigen::Vector3d::Constant(stage.strain_rate));

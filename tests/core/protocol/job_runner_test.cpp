@@ -269,6 +269,7 @@ TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit)
               state.result.specimens[0].state.neighbors.tangential_spring);
   ASSERT_EQ(straight.result().outcomes.size(), state.result.outcomes.size());
   for (std::size_t k = 0; k < state.result.outcomes.size(); ++k) {
+    EXPECT_EQ(straight.result().outcomes[k].stage, state.result.outcomes[k].stage);
     EXPECT_EQ(straight.result().outcomes[k].outcome, state.result.outcomes[k].outcome);
     EXPECT_EQ(straight.result().outcomes[k].steps, state.result.outcomes[k].steps);
   }
