@@ -39,6 +39,7 @@ struct State {
   bool has_reference_energy = false;
   bool loaded_since_check = false;  ///< work may have been done on the grains since that check
   std::int64_t steps_since_check = 0;
+  std::int64_t growing_checks = 0;  ///< consecutive checks at which energy grew without load
 
   /// Calls v(name, field) for every field, in a fixed order.
   template <class Visitor>
@@ -57,6 +58,8 @@ struct State {
     v("options/health_interval", health.interval);
     v("options/health_largest_overlap", health.largest_overlap);
     v("options/health_energy_growth", health.energy_growth);
+    v("options/health_energy_growth_checks", health.energy_growth_checks);
+    v("options/health_energy_jump", health.energy_jump);
     v("cell/reference_lengths", reference_lengths);
     v("cell/strain", strain);
     v("cell/strain_rate", strain_rate);
@@ -81,6 +84,7 @@ struct State {
     v("health/has_reference_energy", has_reference_energy);
     v("health/loaded_since_check", loaded_since_check);
     v("health/steps_since_check", steps_since_check);
+    v("health/growing_checks", growing_checks);
   }
 
   /// Throws std::invalid_argument naming the first field whose size is inconsistent.

@@ -30,6 +30,13 @@ struct HealthLimits {
   /// Allowed relative growth of kinetic + elastic energy between checks while the cell is not
   /// deformed and the contact law is unchanged (no work is done on the grains then).
   double energy_growth = 0.1;
+  /// Consecutive checks that must each exceed energy_growth. More than one: the incremental
+  /// tangential spring with the slider's reset is not conservative, and a hot, dense frictional
+  /// gas was seen to gain 13 % between two checks once (φ = 0.63, just after μ 0.01 → 0.5); an
+  /// unstable integration grows at every check.
+  std::int64_t energy_growth_checks = 3;
+  /// Energy multiplied by more than this between two checks without load stops the run at once.
+  double energy_jump = 10.0;
 };
 
 }  // namespace jam::core

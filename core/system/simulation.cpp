@@ -56,7 +56,8 @@ Simulation::Simulation(const State& state)
       reference_energy_(state.reference_energy),
       has_reference_energy_(state.has_reference_energy),
       loaded_since_check_(state.loaded_since_check),
-      steps_since_check_(state.steps_since_check) {
+      steps_since_check_(state.steps_since_check),
+      growing_checks_(state.growing_checks) {
   state.validate();
   material_.validate("state material");
   cell_.set_strain_rate(state.strain_rate);
@@ -96,6 +97,7 @@ State Simulation::save() const {
   s.has_reference_energy = has_reference_energy_;
   s.loaded_since_check = loaded_since_check_;
   s.steps_since_check = steps_since_check_;
+  s.growing_checks = growing_checks_;
   return s;
 }
 
@@ -154,8 +156,10 @@ void Simulation::set_friction(double friction) {
 }
 
 void Simulation::set_health_limits(const HealthLimits& limits) {
-  if (limits.interval < 1 || !(limits.largest_overlap > 0.0) || !(limits.energy_growth >= 0.0)) {
-    throw std::invalid_argument("health limits: expected interval >= 1, overlap > 0, growth >= 0");
+  if (limits.interval < 1 || !(limits.largest_overlap > 0.0) || !(limits.energy_growth >= 0.0) ||
+      limits.energy_growth_checks < 1) {
+    throw std::invalid_argument(
+        "health limits: expected interval >= 1, overlap > 0, growth >= 0, growth checks >= 1");
   }
   health_ = limits;
 }
@@ -167,7 +171,9 @@ Particles& Simulation::mutable_particles() {
 
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
-    if (steps_since_check_ + 1 >= health_.interval) {
+    // The first step of a run without a reference energy is a check, so that a blow-up within
+    // the first interval is measured against the state it started from.
+    if (!has_reference_energy_ || steps_since_check_ + 1 >= health_.interval) {
       step_observed();
     } else {
       advance<false>(nullptr);
@@ -253,11 +259,19 @@ void Simulation::check_health(const Observation& o) {
   const double diameter = 2.0 * particles_.radius.maxCoeff();
   const double floor = 0.5 * material_.normal_stiffness(diameter, diameter) *
                        std::pow(1e-9 * diameter, 2) * static_cast<double>(particles_.size());
-  if (has_reference_energy_ && !loaded_since_check_ &&
-      energy > (1.0 + health_.energy_growth) * reference_energy_ + floor) {
+  const bool grew = has_reference_energy_ && !loaded_since_check_ &&
+                    energy > (1.0 + health_.energy_growth) * reference_energy_ + floor;
+  growing_checks_ = grew ? growing_checks_ + 1 : 0;
+  const bool jumped = has_reference_energy_ && !loaded_since_check_ &&
+                      energy > health_.energy_jump * reference_energy_ + floor;
+  if (jumped || growing_checks_ >= health_.energy_growth_checks) {
     std::ostringstream msg;
     msg << "kinetic + elastic energy grew from " << reference_energy_ << " J to " << energy
         << " J without any load";
+    if (!jumped) {
+      msg << ", by more than " << 100.0 * health_.energy_growth << " % at each of "
+          << growing_checks_ << " consecutive checks";
+    }
     throw NumericalBlowUp(msg.str(), o.step);
   }
   reference_energy_ = energy;

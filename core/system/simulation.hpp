@@ -93,6 +93,7 @@ class Simulation {
   bool has_reference_energy_ = false;
   bool loaded_since_check_ = false;
   std::int64_t steps_since_check_ = 0;
+  std::int64_t growing_checks_ = 0;
 };
 
 }  // namespace jam::core

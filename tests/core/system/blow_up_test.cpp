@@ -42,8 +42,9 @@ TEST(BlowUp, NaNVelocityIsCaughtAtTheNextHealthCheck) {
     sim.run(500);
     ADD_FAILURE() << "a NaN velocity went unnoticed for 500 steps";
   } catch (const NumericalBlowUp& e) {
-    // Checks fall on steps 99, 199, …: the first one after the injection at step 30.
-    EXPECT_EQ(e.step(), 99) << e.what();
+    // Checks fall on steps 0 (a run starts with one), 100, 200, …: the first one after the
+    // injection at step 30 is step 100.
+    EXPECT_EQ(e.step(), 100) << e.what();
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
   }
 }
