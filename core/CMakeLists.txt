@@ -11,11 +11,13 @@ add_library(jam_core
   observe/stress_invariants.cpp
   observe/coordination.cpp
   io/state.cpp
+  io/field_file.cpp
   io/state_file.cpp
   io/packing_file.cpp
   system/simulation.cpp
   protocol/stages.cpp
   protocol/job_runner.cpp
+  protocol/job_state_file.cpp
 )
 add_library(jam::core ALIAS jam_core)
 target_include_directories(jam_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

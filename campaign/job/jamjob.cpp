@@ -12,6 +12,7 @@
 #include "io/state_file.hpp"
 #include "job/job_json.hpp"
 #include "protocol/job_runner.hpp"
+#include "protocol/job_state_file.hpp"
 
 namespace {
 
@@ -37,11 +38,17 @@ void write_rows(const std::filesystem::path& path, const std::vector<jam::core::
 
 int main(int argc, char** argv) {
   CLI::App app{"jamjob: run one specimen job (JSON) and write its rows, specimens and summary"};
-  std::string job_path, start_path, out_dir = "jamjob-out";
+  std::string job_path, start_path, out_dir = "jamjob-out", checkpoint_path;
+  std::int64_t checkpoint_every = 1'000'000;
   app.add_option("job", job_path, "job description (JSON)")->required();
   app.add_option("--start", start_path, "start from a saved specimen (.jamstate)")
       ->check(CLI::ExistingFile);
   app.add_option("--out", out_dir, "output folder (rows.csv, summary.json, NAME.jamstate)");
+  app.add_option("--checkpoint", checkpoint_path,
+                 "job-state file: resumed from when it exists, rewritten every --checkpoint-every "
+                 "steps (the same command continues a killed job bit for bit)");
+  app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   jam::core::Job job;
@@ -62,8 +69,20 @@ int main(int argc, char** argv) {
   int status = 0;
   std::optional<jam::core::JobRunner> runner;
   try {
-    runner.emplace(job, start);
-    runner->run_to_end();
+    if (!checkpoint_path.empty() && std::filesystem::exists(checkpoint_path)) {
+      runner.emplace(job, jam::core::read_job_state_file(checkpoint_path));
+      summary["resumed_from"] = checkpoint_path;
+    } else {
+      runner.emplace(job, start);
+    }
+    if (checkpoint_path.empty()) {
+      runner->run_to_end();
+    } else {
+      while (!runner->run(checkpoint_every)) {
+        jam::core::write_job_state_file(checkpoint_path, runner->save());
+      }
+      jam::core::write_job_state_file(checkpoint_path, runner->save());
+    }
     summary["status"] = "done";
   } catch (const std::exception& e) {
     summary["status"] = "failed";

@@ -10,6 +10,7 @@
 
 #include "io/state_file.hpp"
 #include "protocol/job_runner.hpp"
+#include "protocol/job_state_file.hpp"
 
 using namespace jam::core;
 
@@ -251,10 +252,8 @@ TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit)
     }
     ++stops;
     stages_stopped_in.insert(state.progress.stage);
-    if (state.simulation) {  // through the file, as a checkpoint would go
-      write_state_file(path, *state.simulation);
-      state.simulation = read_state_file(path);
-    }
+    write_job_state_file(path, state);  // through the file, as a checkpoint goes
+    state = read_job_state_file(path);
   }
   EXPECT_GT(stops, 10);
   // Stopped inside both relaxations, the compression (and its relaxation) and the shear.
