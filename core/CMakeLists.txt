@@ -16,6 +16,7 @@ add_library(jam_core
   io/packing_file.cpp
   system/simulation.cpp
   protocol/stages.cpp
+  protocol/steadiness.cpp
   protocol/job_runner.cpp
   protocol/job_state_file.cpp
 )

@@ -233,6 +233,8 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         "a strain > 0, not below minimum_axial_strain");
     s.window = f.number("window", s.window, positive, "a positive strain window");
     s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
+    s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
+                                    "a positive p/E below which the specimen counts as liquefied");
     s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
     f.finish();
     return s;

@@ -1,5 +1,7 @@
 #include "protocol/job_runner.hpp"
 
+#include "protocol/steadiness.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -415,17 +417,14 @@ bool JobRunner::run_shear(const ShearStage& stage, std::int64_t& budget) {
     std::string outcome;
     const bool window_full = !progress_.sample_strain.empty() &&
                              axial - progress_.sample_strain.front() >= 0.9 * stage.window;
-    auto steady = [&](const std::vector<double>& v) {
-      const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-      double mean = 0.0;
-      for (double x : v) {
-        mean += x / static_cast<double>(v.size());
-      }
-      return *hi - *lo <= stage.tolerance * std::abs(mean);
-    };
-    if (axial >= stage.minimum_axial_strain && window_full && steady(progress_.sample_pressure) &&
-        steady(progress_.sample_deviatoric)) {
+    const Steadiness state =
+        window_full ? steadiness(progress_.sample_pressure, progress_.sample_deviatoric,
+                                 stage.tolerance, stage.liquefied_pressure)
+                    : Steadiness::drifting;
+    if (axial >= stage.minimum_axial_strain && state == Steadiness::stationary) {
       outcome = "stationary";
+    } else if (axial >= stage.minimum_axial_strain && state == Steadiness::liquefied) {
+      outcome = "liquefied";
     } else if (axial >= stage.maximum_axial_strain) {
       outcome = "maximum_strain";
     }
