@@ -18,8 +18,7 @@ Simulation::Simulation(Particles particles, PeriodicCell cell, Material material
       cell_(std::move(cell)),
       material_(material),
       forced_time_step_(options.force_time_step),
-      spatial_sort_(options.spatial_sort),
-      health_(options.health) {
+      spatial_sort_(options.spatial_sort) {
   material_.validate();
   if (!(options.skin >= 0.0) || !std::isfinite(options.skin)) {
     throw std::invalid_argument("options.skin: expected a non-negative fraction of the diameter");
@@ -27,9 +26,7 @@ Simulation::Simulation(Particles particles, PeriodicCell cell, Material material
   if (!(options.safety_factor > 0.0 && options.safety_factor <= 1.0)) {
     throw std::invalid_argument("options.safety_factor: expected a value in (0, 1]");
   }
-  if (health_.interval < 1) {
-    throw std::invalid_argument("options.health.interval: expected at least 1 step");
-  }
+  set_health_limits(options.health);  // one validation of every limit
   if (particles_.size() > 0) {
     neighbors_ = NeighborList(options.skin * 2.0 * particles_.radius.maxCoeff());
   }
@@ -159,7 +156,8 @@ void Simulation::set_health_limits(const HealthLimits& limits) {
   if (limits.interval < 1 || !(limits.largest_overlap > 0.0) || !(limits.energy_growth >= 0.0) ||
       limits.energy_growth_checks < 1) {
     throw std::invalid_argument(
-        "health limits: expected interval >= 1, overlap > 0, growth >= 0, growth checks >= 1");
+        "options.health: expected interval >= 1, largest_overlap > 0, energy_growth >= 0, "
+        "energy_growth_checks >= 1");
   }
   health_ = limits;
 }
