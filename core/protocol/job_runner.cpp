@@ -307,12 +307,14 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     const double rms_speed =
         std::sqrt(2.0 * o.translational_energy / (grains * sim.particles().mass.mean()));
     std::string outcome;
-    // Jammed: a load-bearing network (grains left after rattler removal) in force balance.
+    // Jammed: a load-bearing network (grains left after rattler removal) in force balance,
+    // whatever its overlaps: a packing at p' = 0.02 keeps overlaps above `large_overlap`, and the
+    // cap, which only limits speeds, no longer acts on grains at rest.
     // Unjammed: no such network, and the grains nearly at rest.
     const bool network = o.coordination.non_rattlers > 0 && o.mean_contact_force > 0.0;
     if (!network && rms_speed / job_.material.diameter < stage.gas_speed_per_diameter) {
       outcome = "unjammed";
-    } else if (network && !progress_.capped && o.unbalanced_force_ratio < stage.force_ratio) {
+    } else if (network && o.unbalanced_force_ratio < stage.force_ratio) {
       outcome = "jammed";
     } else if (progress_.steps_in_stage >= stage.max_steps) {
       outcome = "step_limit";

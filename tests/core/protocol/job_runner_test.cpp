@@ -334,6 +334,25 @@ TEST(Relax, ViscousAndFireRelaxationsOfAnInsertionEndWithoutOverlapsAndFireAtRes
   }
 }
 
+TEST(Relax, ADenseFrictionalInsertionEndsJammedWhileItsOverlapsStayLarge) {
+  // φ_0 = 0.64 at μ = 0.5 jams at a high pressure. Its overlaps stay above a `large_overlap`
+  // this small, so the displacement cap stays on; the stage must still end in force balance
+  // (it once waited for the cap to lift and ran to its step limit).
+  Job job;
+  RelaxStage relax = quick_relax(0.5, 400000);
+  relax.large_overlap = 1e-3;
+  job.stages = {InsertStage{0.64, kSide, 5}, relax};
+  JobRunner runner(job);
+  runner.run_to_end();
+  const StageOutcome& end = runner.result().outcomes.back();
+  EXPECT_EQ(end.outcome, "jammed");
+  EXPECT_LT(end.steps, 400000);
+  const Row& last = runner.result().rows.back();
+  EXPECT_LT(last.unbalanced_force_ratio, relax.force_ratio);
+  EXPECT_GT(last.pressure, 1e-3);
+  EXPECT_GT(last.non_rattler_coordination, 4.0);
+}
+
 TEST(JobRunner, FireAndViscousRelaxationsResumeBitForBit) {
   Job job;
   RelaxStage fire = quick_relax(0.0, 4000);
