@@ -178,6 +178,9 @@ void JobRunner::end_stage(const char* name, const std::string& outcome) {
 
 namespace {
 
+// Contacts per grain that make a rigid network of frictional spheres in 3D (d + 1).
+constexpr double kIsostaticFrictionalCoordination = 4.0;
+
 // Steps to the next multiple of interval within the stage, at most budget.
 std::int64_t steps_to_check(std::int64_t steps_in_stage, std::int64_t interval,
                             std::int64_t budget) {
@@ -307,11 +310,15 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     const double rms_speed =
         std::sqrt(2.0 * o.translational_energy / (grains * sim.particles().mass.mean()));
     std::string outcome;
-    // Jammed: a load-bearing network (grains left after rattler removal) in force balance,
-    // whatever its overlaps: a packing at p' = 0.02 keeps overlaps above `large_overlap`, and the
-    // cap, which only limits speeds, no longer acts on grains at rest.
+    // Jammed: a load-bearing network in force balance, whatever its overlaps: a packing at
+    // p' = 0.02 keeps overlaps above `large_overlap`, and the cap, which only limits speeds, no
+    // longer acts on grains at rest. The network is the grains left after rattler removal or,
+    // failing that, a mean coordination of at least 4 (the isostatic count of frictional
+    // spheres): an expanded frictional packing can carry p' = 0.01 at Z = 5 with its 4-core gone.
     // Unjammed: no such network, and the grains nearly at rest.
-    const bool network = o.coordination.non_rattlers > 0 && o.mean_contact_force > 0.0;
+    const bool network =
+        o.mean_contact_force > 0.0 &&
+        (o.coordination.non_rattlers > 0 || o.coordination.mean >= kIsostaticFrictionalCoordination);
     if (!network && rms_speed / job_.material.diameter < stage.gas_speed_per_diameter) {
       outcome = "unjammed";
     } else if (network && o.unbalanced_force_ratio < stage.force_ratio) {

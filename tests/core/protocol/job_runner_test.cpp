@@ -353,6 +353,31 @@ TEST(Relax, ADenseFrictionalInsertionEndsJammedWhileItsOverlapsStayLarge) {
   EXPECT_GT(last.non_rattler_coordination, 4.0);
 }
 
+TEST(Relax, AnExpandedPackingWhose4CoreHasCollapsedEndsJammed) {
+  // Unloaded from φ_0l = 0.63 to p' = 2e-3, a frictional packing keeps Z ≈ 4.1 and carries its
+  // pressure, but removing grains with fewer than 4 contacts, repeatedly, leaves none (Z⁴ = 0).
+  // Its relaxation must still recognise force balance rather than run to the step limit.
+  Job job;
+  IsotropicStage expand;
+  expand.strain_rate = -5.0;
+  expand.target_pressure = 2e-3;
+  expand.relax = quick_relax(0.5, 400000);
+  expand.relax_after = true;
+  job.stages = {InsertStage{0.63, kSide, 3}, quick_relax(0.3, 200000), SetFrictionStage{0.5},
+                quick_relax(0.5, 200000), expand};
+  JobRunner runner(job);
+  runner.run_to_end();
+  const StageOutcome& end = runner.result().outcomes.back();
+  EXPECT_EQ(end.stage, "isotropic_relax");
+  EXPECT_EQ(end.outcome, "jammed");
+  EXPECT_LT(end.steps, 400000);
+  const Row& last = runner.result().rows.back();
+  EXPECT_EQ(last.non_rattler_coordination, 0.0);  // the case this test is about
+  EXPECT_GT(last.coordination, 4.0);
+  EXPECT_GT(last.pressure, 1e-3);
+  EXPECT_LT(last.unbalanced_force_ratio, 1e-5);
+}
+
 TEST(JobRunner, FireAndViscousRelaxationsResumeBitForBit) {
   Job job;
   RelaxStage fire = quick_relax(0.0, 4000);
