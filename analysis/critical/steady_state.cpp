@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <span>
 #include <stdexcept>
 
 namespace jam::analysis {
@@ -30,26 +31,7 @@ double window_mean(const std::vector<double>& x, std::size_t first) {
 
 WindowStatistics statistics(const std::vector<double>& strain, const std::vector<double>& x,
                             std::size_t first) {
-  WindowStatistics s;
-  s.mean = window_mean(x, first);
-  const double mean_strain = window_mean(strain, first);
-  double deviation = 0.0;
-  double sxx = 0.0;
-  double sxy = 0.0;
-  for (std::size_t k = first; k < x.size(); ++k) {
-    deviation = std::max(deviation, std::abs(x[k] - s.mean));
-    sxx += (strain[k] - mean_strain) * (strain[k] - mean_strain);
-    sxy += (strain[k] - mean_strain) * (x[k] - s.mean);
-  }
-  const double span = strain.back() - strain[first];
-  const double slope = sxx > 0.0 ? sxy / sxx : 0.0;
-  s.max_relative_deviation = deviation / std::abs(s.mean);
-  s.relative_trend = std::abs(slope) * span / std::abs(s.mean);
-  return s;
-}
-
-bool constant(const WindowStatistics& s, double tolerance) {
-  return s.max_relative_deviation <= tolerance && s.relative_trend <= tolerance;
+  return core::window_statistics(std::span(strain).subspan(first), std::span(x).subspan(first));
 }
 
 }  // namespace
@@ -95,8 +77,8 @@ SteadyState steady_state(const std::vector<double>& axial_strain,
                   [&](double p) { return p < options.liquefied_pressure; });
   if (liquefied) {
     out.status = SteadyStateStatus::liquefied;
-  } else if (constant(out.pressure, options.tolerance) &&
-             constant(out.deviatoric, options.tolerance)) {
+  } else if (core::constant_over_window(out.pressure, options.tolerance) &&
+             core::constant_over_window(out.deviatoric, options.tolerance)) {
     out.status = SteadyStateStatus::steady;
   } else {
     out.status = SteadyStateStatus::drifting;

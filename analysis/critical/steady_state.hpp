@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "protocol/steadiness.hpp"
+
 namespace jam::analysis {
 
 /// What the end of a shear test shows.
@@ -21,20 +23,14 @@ enum class SteadyStateStatus {
 
 /// The window and tolerances of steady_state.
 struct SteadyStateOptions {
-  double window = 0.05;     ///< span of axial strain ε_1 at the end of the series
-  double tolerance = 0.05;  ///< relative, for both criteria of SteadyState::pressure/deviatoric
+  double window = 0.05;              ///< span of axial strain ε_1 at the end of the series
+  double tolerance = 0.05;           ///< relative, for the trend and the scatter of p' and q'
   double liquefied_pressure = 1e-6;  ///< p' = p/E below which a sample counts as liquefied
   std::size_t minimum_samples = 5;   ///< fewer samples in the window: too_short
 };
 
-/// One series over the window.
-struct WindowStatistics {
-  double mean = std::numeric_limits<double>::quiet_NaN();  ///< over the window
-  /// max|x − mean|/|mean| over the window.
-  double max_relative_deviation = std::numeric_limits<double>::quiet_NaN();
-  /// |slope|·(ε_end − ε_begin)/|mean|, slope the least-squares line of x against ε_1.
-  double relative_trend = std::numeric_limits<double>::quiet_NaN();
-};
+/// Mean, trend and scatter of p' or q' over the window: the shear stage's own definition.
+using jam::core::WindowStatistics;
 
 /// The end state of one shear test.
 struct SteadyState {
@@ -54,8 +50,9 @@ struct SteadyState {
 /// are wanted. The window is the samples with ε_1 ≥ ε_1,last − window.
 /// too_short: ε_1,last − ε_1,first < window, or fewer than minimum_samples in the window (nothing
 /// else is filled in then). liquefied: every p' in the window below liquefied_pressure.
-/// steady: for p' and for q', max|x − mean| ≤ tolerance·|mean| and
-/// |slope|·(ε_end − ε_begin) ≤ tolerance·|mean|. drifting otherwise.
+/// steady: p' and q' each constant over the window (jam::core::constant_over_window: trend and
+/// scatter about it each at most tolerance), the test the shear stage stops on. drifting
+/// otherwise.
 /// Throws std::invalid_argument when a column's length differs from the strain's (naming the
 /// column), a value is not finite, or the strain decreases.
 SteadyState steady_state(const std::vector<double>& axial_strain,

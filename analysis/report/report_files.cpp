@@ -147,9 +147,11 @@ json report_json(const CampaignAnalysis& a) {
   report["critical_states"] = states;
   report["critical_states_detail"] = {
       {"test",
-       "steady: over the last 0.05 of axial strain (the shear stage's window), p' and q within "
-       "the stage's tolerance (5%) of their means and without a trend beyond it; liquefied: "
-       "p' below the stage's liquefied_pressure (1e-6 E) over the whole window"},
+       "steady: over the last window of axial strain (each shear stage's own window and "
+       "tolerance, by default 0.05 and 5%), p' and q each change by at most the tolerance times "
+       "their mean along their least-squares line and scatter about it by at most as much (rms), "
+       "the test the shear stage stops on; liquefied: p' below the stage's liquefied_pressure "
+       "(1e-6 E) over the whole window"},
       {"units", "p, q and principal stresses divided by E, compression positive"}};
   report["csl_vs_loosest_jammed"] = {
       {"mean_abs_dphi", number(a.csl_vs_loosest_jammed.mean_abs_dphi)},

@@ -317,8 +317,8 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
     // spheres): an expanded frictional packing can carry p' = 0.01 at Z = 5 with its 4-core gone.
     // Unjammed: no such network, and the grains nearly at rest.
     const bool network =
-        o.mean_contact_force > 0.0 &&
-        (o.coordination.non_rattlers > 0 || o.coordination.mean >= kIsostaticFrictionalCoordination);
+        o.mean_contact_force > 0.0 && (o.coordination.non_rattlers > 0 ||
+                                       o.coordination.mean >= kIsostaticFrictionalCoordination);
     if (!network && rms_speed / job_.material.diameter < stage.gas_speed_per_diameter) {
       outcome = "unjammed";
     } else if (network && o.unbalanced_force_ratio < stage.force_ratio) {
@@ -441,9 +441,10 @@ bool JobRunner::run_shear(const ShearStage& stage, std::int64_t& budget) {
     const bool window_full = !progress_.sample_strain.empty() &&
                              axial - progress_.sample_strain.front() >= 0.9 * stage.window;
     const Steadiness state =
-        window_full ? steadiness(progress_.sample_pressure, progress_.sample_deviatoric,
-                                 stage.tolerance, stage.liquefied_pressure)
-                    : Steadiness::drifting;
+        window_full
+            ? steadiness(progress_.sample_strain, progress_.sample_pressure,
+                         progress_.sample_deviatoric, stage.tolerance, stage.liquefied_pressure)
+            : Steadiness::drifting;
     if (axial >= stage.minimum_axial_strain && state == Steadiness::stationary) {
       outcome = "stationary";
     } else if (axial >= stage.minimum_axial_strain && state == Steadiness::liquefied) {

@@ -76,7 +76,7 @@ struct ShearStage {
   double minimum_axial_strain = 0.30;  ///< never stop before this ε_1 of the stage
   double maximum_axial_strain = 0.60;  ///< always stop here
   double window = 0.05;                ///< stationarity window in ε_1
-  double tolerance = 0.05;             ///< p and q within ±tolerance·mean over the window
+  double tolerance = 0.05;  ///< p and q constant over the window to this (constant_over_window)
   double liquefied_pressure = 1e-6;    ///< p/E below this over the whole window: liquefied
   std::int64_t check_interval = 1000;  ///< steps between stationarity checks
 };

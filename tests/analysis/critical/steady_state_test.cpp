@@ -47,8 +47,8 @@ TEST(SteadyState, FindsTheCriticalStateOfANoisyPlateauWithTheMeansOfEveryColumn)
   EXPECT_EQ(s.strain_end, 0.3);
   EXPECT_NEAR(s.pressure.mean, 0.01529, 0.01529 * 0.005);  // 1 % noise over 51 samples
   EXPECT_NEAR(s.deviatoric.mean, 0.0124, 0.0124 * 0.005);
-  EXPECT_LT(s.pressure.max_relative_deviation, 0.05);
-  EXPECT_GT(s.pressure.max_relative_deviation, 0.01);  // the noise is seen
+  EXPECT_LT(s.pressure.relative_scatter, 0.015);
+  EXPECT_GT(s.pressure.relative_scatter, 0.007);  // the 1 % noise is seen
   EXPECT_LT(s.pressure.relative_trend, 0.02);
   ASSERT_EQ(s.means.size(), 3u);
   EXPECT_NEAR(s.means.at("phi"), 0.6016, 1e-12);
@@ -73,8 +73,13 @@ TEST(SteadyState, RefusesADriftInPOrQ) {
   SteadyStateOptions tight;
   tight.tolerance = 0.02;
   EXPECT_EQ(steady_state(e, creeping, flat, {}, tight).status, SteadyStateStatus::drifting);
-  // Noise of ±10 %, no trend: too rough to call constant.
-  EXPECT_EQ(steady_state(e, series(0.01, 0.0, 0.05, 4), flat).status, SteadyStateStatus::drifting);
+  // Noise of 8 % rms, no trend: too rough to call constant.
+  EXPECT_EQ(steady_state(e, series(0.01, 0.0, 0.08, 4), flat).status, SteadyStateStatus::drifting);
+  // Noise of 3 % rms (single samples up to about ±8 %), no trend: constant. A slow shear of
+  // 2000 grains fluctuates like this at its critical state.
+  const SteadyState noisy = steady_state(e, series(0.01, 0.0, 0.03, 5), flat);
+  EXPECT_EQ(noisy.status, SteadyStateStatus::steady);
+  EXPECT_NEAR(noisy.pressure.relative_scatter, 0.03, 0.008);
 }
 
 TEST(SteadyState, RecognisesLiquefaction) {
