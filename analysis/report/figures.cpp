@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
+#include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "envelope/failure_criteria.hpp"
 #include "envelope/octahedral_plane.hpp"
@@ -26,6 +29,13 @@ std::ofstream data_file(const fs::path& path) {
   }
   out.precision(10);
   return out;
+}
+
+// x as gnuplot reads it back, to the last bit.
+std::string exact(double x) {
+  std::ostringstream text;
+  text << std::setprecision(17) << x;
+  return text.str();
 }
 
 bool gnuplot_available() {
@@ -276,10 +286,19 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
     }
     std::string csl;
     if (a.critical_state_line.converged) {
+      // Drawn over the pressures of the states it was fitted to: extrapolated, φ_c + λ p'^ξ
+      // says nothing (its φ_c is the least constrained of the three).
+      double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+      for (const auto& s : a.critical_states) {
+        if (s.steady.status == SteadyStateStatus::steady) {
+          lowest = std::min(lowest, s.pressure);
+          highest = std::max(highest, s.pressure);
+        }
+      }
       const auto& law = a.critical_state_line.law;
-      csl = ", [x=1e-6:0.05] '+' u (" + std::to_string(law.phi_c) + " + " +
-            std::to_string(law.lambda) + " * $1**" + std::to_string(law.xi) +
-            "):1 w l lw 2 dt 2 lc rgb 'black' t 'critical state line (fit)'";
+      csl = ", [x=" + exact(lowest) + ":" + exact(highest) + "] '+' u (" + exact(law.phi_c) +
+            " + " + exact(law.lambda) + " * $1**" + exact(law.xi) +
+            "):1 w l lw 2 dt 2 lc rgb 'black' t 'critical state line (fit, over its points)'";
     }
     add("fig6", pressure_axes +
                     "set title 'critical states against the loosest jammed line'\n"
