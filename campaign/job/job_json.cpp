@@ -151,10 +151,14 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
     r.method = core::RelaxMethod::viscous;
   } else if (method == "fire") {
     r.method = core::RelaxMethod::fire;
+  } else if (method == "local") {
+    r.method = core::RelaxMethod::local;
   } else {
-    f.fail(f.at("method"), "one of \"dynamic\", \"viscous\", \"fire\"");
+    f.fail(f.at("method"), "one of \"dynamic\", \"viscous\", \"fire\", \"local\"");
   }
   r.viscous_rate = f.number("viscous_rate", r.viscous_rate, positive, "a positive drag rate [1/s]");
+  r.local_damping = f.number("local_damping", r.local_damping, unit_damping,
+                             "a fraction of the net force in [0, 1)");
   r.force_ratio = f.number("force_ratio", r.force_ratio, positive,
                            "a positive unbalanced-force ratio (e.g. 1e-5)");
   r.gas_speed_per_diameter = f.number("gas_speed_per_diameter", r.gas_speed_per_diameter, positive,

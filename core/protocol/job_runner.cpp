@@ -191,6 +191,22 @@ std::int64_t steps_to_check(std::int64_t steps_in_stage, std::int64_t interval,
 // Scales down every fluctuating velocity that would move its grain more than cap [m] in dt, then
 // removes the net momentum the scaling created (contacts conserve momentum; the cap does not, and
 // a drift of the whole specimen would be kinetic energy no dashpot can take out).
+// PFC-style local damping after a step (RelaxMethod::local): each velocity component moves
+// towards zero by alpha·|F_k|·dt/m, each spin component by alpha·|T_k|·dt/I, never past zero.
+void damp_locally(Particles& p, double alpha, double dt) {
+  const auto towards_zero = [](double x, double by) {
+    return std::copysign(std::max(std::abs(x) - by, 0.0), x);
+  };
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    const double push = alpha * dt * p.inverse_mass(i);
+    const double twist = alpha * dt * p.inverse_inertia(i);
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      p.velocity(k, i) = towards_zero(p.velocity(k, i), push * std::abs(p.force(k, i)));
+      p.spin(k, i) = towards_zero(p.spin(k, i), twist * std::abs(p.torque(k, i)));
+    }
+  }
+}
+
 void cap_displacements(Particles& p, double cap, double dt) {
   const double largest_speed = cap / dt;
   bool scaled = false;
@@ -292,6 +308,8 @@ bool JobRunner::run_relax(const RelaxStage& stage, std::int64_t& budget, const c
         Particles& p = sim.mutable_particles();
         p.velocity *= drag;
         p.spin *= drag;
+      } else if (stage.method == RelaxMethod::local) {
+        damp_locally(sim.mutable_particles(), stage.local_damping, sim.time_step());
       }
       if (progress_.capped) {
         cap_displacements(sim.mutable_particles(), cap, sim.time_step());

@@ -27,6 +27,11 @@ enum class RelaxMethod {
   /// step adaptation): velocities are mixed towards the forces while power F·v is positive and
   /// zeroed when it is not; velocities and spins are zeroed at the end.
   fire,
+  /// Dashpots plus a PFC-style local damping: after each step, every component of a grain's
+  /// velocity moves towards zero by local_damping·|F|·Δt/m of the same component of the net
+  /// force F, and of its spin by local_damping·|T|·Δt/I, never past zero, so it only removes
+  /// energy, and only from grains that feel a net force; velocities are kept at the end.
+  local,
 };
 
 /// Relaxation at constant volume and a given friction until equilibrium.
@@ -45,7 +50,8 @@ struct RelaxStage {
   /// than displacement_cap·D per step (its fluctuating velocity is scaled down).
   double large_overlap = 0.05;
   double displacement_cap = 0.01;
-  double viscous_rate = 1e4;  ///< viscous: drag rate [1/s]
+  double viscous_rate = 1e4;   ///< viscous: drag rate [1/s]
+  double local_damping = 0.7;  ///< local: the fraction α of the net force (PFC's default 0.7)
 };
 
 /// Switches the friction coefficient (μ = 0, μ_0, 0.5 in the paper).

@@ -378,14 +378,38 @@ TEST(Relax, AnExpandedPackingWhose4CoreHasCollapsedEndsJammed) {
   EXPECT_LT(last.unbalanced_force_ratio, 1e-5);
 }
 
-TEST(JobRunner, FireAndViscousRelaxationsResumeBitForBit) {
+TEST(Relax, LocalDampingRelaxesADenseFrictionalInsertionToTheSameForceBalance) {
+  // PFC-style local damping only removes energy from grains that feel a net force: it must end
+  // in force balance, with a network that carries a pressure of the dynamic one's order.
+  const auto relaxed = [](RelaxMethod method) {
+    Job job;
+    RelaxStage relax = quick_relax(0.5, 400000);
+    relax.method = method;
+    job.stages = {InsertStage{0.64, kSide, 5}, relax};
+    JobRunner runner(job);
+    runner.run_to_end();
+    return runner.result();
+  };
+  const JobResult local = relaxed(RelaxMethod::local);
+  const JobResult dynamic = relaxed(RelaxMethod::dynamic);
+  EXPECT_EQ(local.outcomes.back().outcome, "jammed");
+  EXPECT_LT(local.rows.back().unbalanced_force_ratio, 1e-5);
+  // Measured: p' = 0.0376 after 2000 steps against the dynamic 0.0320 after 5000. Grains stopped
+  // sooner rearrange less; the same order of pressure is what is asserted.
+  EXPECT_GT(local.rows.back().pressure, 0.5 * dynamic.rows.back().pressure);
+  EXPECT_LT(local.rows.back().pressure, 2.0 * dynamic.rows.back().pressure);
+}
+
+TEST(JobRunner, FireViscousAndLocalRelaxationsResumeBitForBit) {
   Job job;
   RelaxStage fire = quick_relax(0.0, 4000);
   fire.method = RelaxMethod::fire;
   RelaxStage viscous = quick_relax(0.5, 4000);
   viscous.method = RelaxMethod::viscous;
+  RelaxStage local = quick_relax(0.5, 4000);
+  local.method = RelaxMethod::local;
   job.recording.time_interval = 1e-6;
-  job.stages = {InsertStage{0.6, kSide, 9}, fire, viscous};
+  job.stages = {InsertStage{0.6, kSide, 9}, fire, viscous, local};
   JobRunner straight(job);
   straight.run_to_end();
   JobState state = JobRunner(job).save();
@@ -399,7 +423,7 @@ TEST(JobRunner, FireAndViscousRelaxationsResumeBitForBit) {
     }
     stages_stopped_in.insert(state.progress.stage);
   }
-  EXPECT_EQ(stages_stopped_in, (std::set<std::int64_t>{1, 2}));
+  EXPECT_EQ(stages_stopped_in, (std::set<std::int64_t>{1, 2, 3}));
   expect_same_rows(straight.result().rows, state.result.rows);
   EXPECT_TRUE(straight.save().simulation->velocity == state.simulation->velocity);
 }
