@@ -46,6 +46,16 @@ Job preparation_job() {
   return job;
 }
 
+// Inserts at solid_fraction with seed into the test cube and runs one relaxation.
+JobResult relaxed_insertion(double solid_fraction, decltype(InsertStage::seed) seed,
+                            const RelaxStage& relax) {
+  Job job;
+  job.stages = {InsertStage{solid_fraction, kSide, seed}, relax};
+  JobRunner runner(job);
+  runner.run_to_end();
+  return runner.result();
+}
+
 const JobResult& prepared() {
   static const JobResult result = [] {
     JobRunner runner(preparation_job());
@@ -338,16 +348,13 @@ TEST(Relax, ADenseFrictionalInsertionEndsJammedWhileItsOverlapsStayLarge) {
   // φ_0 = 0.64 at μ = 0.5 jams at a high pressure. Its overlaps stay above a `large_overlap`
   // this small, so the displacement cap stays on; the stage must still end in force balance
   // (it once waited for the cap to lift and ran to its step limit).
-  Job job;
   RelaxStage relax = quick_relax(0.5, 400000);
   relax.large_overlap = 1e-3;
-  job.stages = {InsertStage{0.64, kSide, 5}, relax};
-  JobRunner runner(job);
-  runner.run_to_end();
-  const StageOutcome& end = runner.result().outcomes.back();
+  const JobResult result = relaxed_insertion(0.64, 5, relax);
+  const StageOutcome& end = result.outcomes.back();
   EXPECT_EQ(end.outcome, "jammed");
   EXPECT_LT(end.steps, 400000);
-  const Row& last = runner.result().rows.back();
+  const Row& last = result.rows.back();
   EXPECT_LT(last.unbalanced_force_ratio, relax.force_ratio);
   EXPECT_GT(last.pressure, 1e-3);
   EXPECT_GT(last.non_rattler_coordination, 4.0);
@@ -382,13 +389,9 @@ TEST(Relax, LocalDampingRelaxesADenseFrictionalInsertionToTheSameForceBalance) {
   // PFC-style local damping only removes energy from grains that feel a net force: it must end
   // in force balance, with a network that carries a pressure of the dynamic one's order.
   const auto relaxed = [](RelaxMethod method) {
-    Job job;
     RelaxStage relax = quick_relax(0.5, 400000);
     relax.method = method;
-    job.stages = {InsertStage{0.64, kSide, 5}, relax};
-    JobRunner runner(job);
-    runner.run_to_end();
-    return runner.result();
+    return relaxed_insertion(0.64, 5, relax);
   };
   const JobResult local = relaxed(RelaxMethod::local);
   const JobResult dynamic = relaxed(RelaxMethod::dynamic);
