@@ -60,6 +60,15 @@ TEST(JobJson, AValidJobParsesToItsStages) {
   EXPECT_EQ(job.recording.strain_interval, 5e-4);
 }
 
+TEST(JobJson, TheLocalRelaxationTakesItsDamping) {
+  json j = valid_job();
+  j["stages"][1]["relax"]["method"] = "local";
+  j["stages"][1]["relax"]["local_damping"] = 0.5;
+  const auto relax = std::get<jam::core::RelaxStage>(parse_job(j, "job.json").stages[1]);
+  EXPECT_EQ(relax.method, jam::core::RelaxMethod::local);
+  EXPECT_EQ(relax.local_damping, 0.5);
+}
+
 TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
   struct Case {
     std::function<void(json&)> spoil;
@@ -76,6 +85,9 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
       {[](json& j) { j["stages"][1]["relax"]["force_ratio"] = -1.0; },
        "stages[1].relax.force_ratio"},
       {[](json& j) { j["stages"][1]["relax"]["max_steps"] = 2.5; }, "stages[1].relax.max_steps"},
+      {[](json& j) { j["stages"][1]["relax"]["method"] = "pfc"; }, "stages[1].relax.method"},
+      {[](json& j) { j["stages"][1]["relax"]["local_damping"] = 1.0; },
+       "stages[1].relax.local_damping"},
       {[](json& j) { j["material"]["young_modulus"] = -5.0; }, "material.young_modulus"},
       {[](json& j) { j["material"]["frictoin"] = 0.5; }, "material.frictoin"},
       {[](json& j) { j["stages"][2]["set_friction"]["mu"] = 0.5; }, "stages[2].set_friction.mu"},
