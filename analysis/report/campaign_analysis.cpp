@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <span>
 #include <variant>
 
 #include "jamming/threshold_jamming_density.hpp"
 #include "plan/campaign_plan.hpp"
+#include "protocol/steadiness.hpp"
 
 namespace jam::analysis {
 
@@ -312,18 +314,10 @@ void fit_campaign(CampaignAnalysis& a) {
   const double highest = *std::max_element(pressure.begin(), pressure.end());
   if (loosest.fit_z4.converged && curve_p.size() >= 8 && highest > curve_p.back()) {
     const std::size_t n = loosest.phi.size(), from = n - std::max<std::size_t>(n / 4, 4);
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = from; k < n; ++k) {
-      sx += loosest.phi[k];
-      sy += loosest.z4[k];
-      sxx += loosest.phi[k] * loosest.phi[k];
-      sxy += loosest.phi[k] * loosest.z4[k];
-    }
-    const double m = static_cast<double>(n - from);
-    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-    const double intercept = (sy - slope * sx) / m;
+    const core::StraightLine z4 = core::least_squares_line(std::span(loosest.phi).subspan(from),
+                                                           std::span(loosest.z4).subspan(from));
     for (double f = curve_phi.back() + 1e-4; f < 0.74; f += 1e-4) {
-      const double p = jamming_pressure(loosest.fit_z4.law, f, intercept + slope * f);
+      const double p = jamming_pressure(loosest.fit_z4.law, f, z4.intercept + z4.slope * f);
       if (!(p > curve_p.back())) {
         break;
       }

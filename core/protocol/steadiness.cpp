@@ -6,29 +6,37 @@
 
 namespace jam::core {
 
-WindowStatistics window_statistics(std::span<const double> strain, std::span<const double> x) {
-  WindowStatistics s;
-  s.mean = 0.0;
+StraightLine least_squares_line(std::span<const double> x, std::span<const double> y) {
   const auto n = static_cast<double>(x.size());
-  double mean_strain = 0.0;
+  double mean_x = 0.0, mean_y = 0.0;
   for (std::size_t k = 0; k < x.size(); ++k) {
-    s.mean += x[k] / n;
-    mean_strain += strain[k] / n;
+    mean_x += x[k] / n;
+    mean_y += y[k] / n;
   }
   double sxx = 0.0, sxy = 0.0;
   for (std::size_t k = 0; k < x.size(); ++k) {
-    sxx += (strain[k] - mean_strain) * (strain[k] - mean_strain);
-    sxy += (strain[k] - mean_strain) * (x[k] - s.mean);
+    sxx += (x[k] - mean_x) * (x[k] - mean_x);
+    sxy += (x[k] - mean_x) * (y[k] - mean_y);
   }
   const double slope = sxx > 0.0 ? sxy / sxx : 0.0;
+  return {slope, mean_y - slope * mean_x};
+}
+
+WindowStatistics window_statistics(std::span<const double> strain, std::span<const double> x) {
+  WindowStatistics s;
+  s.mean = 0.0;
+  for (const double v : x) {
+    s.mean += v / static_cast<double>(x.size());
+  }
+  const StraightLine line = least_squares_line(strain, x);
   double squares = 0.0;
   for (std::size_t k = 0; k < x.size(); ++k) {
-    const double off_line = x[k] - s.mean - slope * (strain[k] - mean_strain);
+    const double off_line = x[k] - (line.slope * strain[k] + line.intercept);
     squares += off_line * off_line;
   }
   const double scale = std::abs(s.mean);
-  s.relative_trend = std::abs(slope) * (strain.back() - strain.front()) / scale;
-  s.relative_scatter = std::sqrt(squares / n) / scale;
+  s.relative_trend = std::abs(line.slope) * (strain.back() - strain.front()) / scale;
+  s.relative_scatter = std::sqrt(squares / static_cast<double>(x.size())) / scale;
   return s;
 }
 

@@ -172,23 +172,28 @@ TEST(Isotropic, PressureIsZeroBeforeJammingAndRisesAfter) {
   EXPECT_EQ(r.specimens[0].name, "dense");
 }
 
-TEST(Isotropic, ExpansionStopsAtTheTargetPressureFromAbove) {
-  const JobResult& r = prepared();
+// Runs one isotropic stage on the prepared dense specimen, recording every strain_interval.
+JobResult run_on_prepared(const IsotropicStage& stage, double strain_interval = 1e-3) {
   Job job;
-  job.recording.strain_interval = 1e-4;
+  job.recording.strain_interval = strain_interval;
+  job.stages = {stage};
+  JobRunner runner(job, prepared().specimens[0].state);
+  runner.run_to_end();
+  return runner.result();
+}
+
+TEST(Isotropic, ExpansionStopsAtTheTargetPressureFromAbove) {
   IsotropicStage expand;
   expand.strain_rate = -5.0;
   expand.target_pressure = 4e-4;
   expand.check_interval = 20;
-  job.stages = {expand};
-  JobRunner runner(job, r.specimens[0].state);
-  runner.run_to_end();
-  ASSERT_EQ(runner.result().outcomes.size(), 1u);
-  EXPECT_EQ(runner.result().outcomes[0].outcome, "target_pressure");
-  const Row& end = runner.result().rows.back();
+  const JobResult result = run_on_prepared(expand, 1e-4);
+  ASSERT_EQ(result.outcomes.size(), 1u);
+  EXPECT_EQ(result.outcomes[0].outcome, "target_pressure");
+  const Row& end = result.rows.back();
   EXPECT_LE(end.pressure, 4e-4);
   EXPECT_NEAR(end.pressure, 4e-4, 0.1 * 4e-4);  // one check interval of unloading
-  EXPECT_GT(runner.result().rows.front().pressure, 4e-4);
+  EXPECT_GT(result.rows.front().pressure, 4e-4);
 }
 
 double runner_start_solid_fraction(const JobResult& r) {
@@ -198,36 +203,27 @@ double runner_start_solid_fraction(const JobResult& r) {
 
 TEST(Isotropic, ATargetPressureAlreadyPassedEndsTheStageAtOnce) {
   // An expansion towards a pressure above the specimen's would never arrive.
-  const JobResult& r = prepared();
-  Job job;
   IsotropicStage expand;
   expand.strain_rate = -5.0;
   expand.target_pressure = 0.5;
   expand.check_interval = 20;
-  job.stages = {expand};
-  JobRunner runner(job, r.specimens[0].state);
-  runner.run_to_end();
-  ASSERT_EQ(runner.result().outcomes.size(), 1u);
-  EXPECT_EQ(runner.result().outcomes[0].outcome, "target_pressure_passed");
-  EXPECT_EQ(runner.result().outcomes[0].steps, 20);
+  const JobResult result = run_on_prepared(expand);
+  ASSERT_EQ(result.outcomes.size(), 1u);
+  EXPECT_EQ(result.outcomes[0].outcome, "target_pressure_passed");
+  EXPECT_EQ(result.outcomes[0].steps, 20);
 }
 
 TEST(Isotropic, AnExpandedGasStopsAtTheSolidFractionBound) {
-  const JobResult& r = prepared();
-  Job job;
   IsotropicStage expand;
   expand.strain_rate = -200.0;
   expand.target_solid_fraction = 0.2;  // beyond the bound: the bound ends the stage
   expand.check_interval = 50;
-  const double start = runner_start_solid_fraction(r);
-  expand.minimum_solid_fraction = start - 0.01;
-  job.stages = {expand};
-  JobRunner runner(job, r.specimens[0].state);
-  runner.run_to_end();
-  ASSERT_EQ(runner.result().outcomes.size(), 1u);
-  EXPECT_EQ(runner.result().outcomes[0].outcome, "solid_fraction_limit");
+  expand.minimum_solid_fraction = runner_start_solid_fraction(prepared()) - 0.01;
+  const JobResult result = run_on_prepared(expand);
+  ASSERT_EQ(result.outcomes.size(), 1u);
+  EXPECT_EQ(result.outcomes[0].outcome, "solid_fraction_limit");
   // Within one check interval (50 steps at 200/s: 8.4e-4 of volume) below the bound.
-  const double end = runner.result().rows.back().solid_fraction;
+  const double end = result.rows.back().solid_fraction;
   EXPECT_LE(end, expand.minimum_solid_fraction);
   EXPECT_GT(end, expand.minimum_solid_fraction * (1.0 - 1e-3));
 }
