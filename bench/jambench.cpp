@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   double skin = jam::core::SimulationOptions{}.skin;
   bool no_sort = false;
   std::int64_t observe_every = 0;
+  bool force = false;
+  bool energy = false;
   app.add_option("--packing", packing_path, "packing file (format of ../shared/bench/README.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -34,6 +36,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 0.999));
   app.add_option("--skin", skin, "neighbour-list skin as a fraction of the diameter")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag(
+      "--force", force,
+      "take --dt as given: above the pair's stable limit, and not lowered to the packing's");
+  app.add_flag("--energy", energy,
+               "also report kinetic + elastic energy [J] before and after the run (one observed "
+               "step more, untimed)");
   app.add_flag("--no-sort", no_sort, "do not reorder grains along the cell-list bins");
   app.add_option("--observe-every", observe_every,
                  "also observe (stress, Z, Z4, energies) every K steps, as a recording would")
@@ -48,6 +56,7 @@ int main(int argc, char** argv) {
     material.tangential_damping = damping;
     jam::core::SimulationOptions options;
     options.time_step = dt;
+    options.force_time_step = force;
     options.skin = skin;
     options.spatial_sort = !no_sort;
     jam::core::Simulation simulation(
@@ -55,6 +64,11 @@ int main(int argc, char** argv) {
         jam::core::PeriodicCell(Eigen::Vector3d::Constant(packing.side)), material, options);
     simulation.set_strain_rate(Eigen::Vector3d(rate[0], rate[1], rate[2]));
 
+    double energy_before = 0.0;
+    if (energy) {
+      const jam::core::Observation before = simulation.step_observed();
+      energy_before = before.kinetic_energy() + before.elastic_energy;
+    }
     const auto start = std::chrono::steady_clock::now();
     if (observe_every > 0) {
       for (std::int64_t done = 0; done < steps;) {
@@ -93,6 +107,13 @@ int main(int argc, char** argv) {
     out["neighbor_builds"] = simulation.neighbors().build_count();
     out["pairs_per_particle"] =
         static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(n);
+    out["time_step_in_use"] = simulation.time_step();
+    out["pair_time_step"] = simulation.stable_time_step();
+    out["packing_time_step"] = simulation.packing_time_step().limit;
+    out["packing_time_step_contacts"] = simulation.packing_time_step().contacts;
+    if (energy) {
+      out["energy_j"] = {energy_before, after.kinetic_energy() + after.elastic_energy};
+    }
     out["scene"] = {{"friction", simulation.scene().friction},
                     {"damped", simulation.scene().damped},
                     {"uniform", simulation.scene().uniform}};

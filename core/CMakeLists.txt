@@ -8,6 +8,7 @@ add_library(jam_core
   contact/force_loop.cpp
   integrate/leapfrog.cpp
   integrate/time_step.cpp
+  integrate/packing_time_step.cpp
   observe/stress_invariants.cpp
   observe/coordination.cpp
   io/state.cpp

@@ -52,6 +52,9 @@ class NeighborList {
   const std::vector<std::int32_t>& row_start() const { return row_start_; }
   const std::vector<std::int32_t>& partner() const { return partner_; }
   const std::vector<ImageCode>& image() const { return image_; }
+  /// Positions [m] and cell side lengths [m] at the last build.
+  const Eigen::Matrix3Xd& build_position() const { return build_position_; }
+  const Eigen::Vector3d& build_lengths() const { return build_lengths_; }
   /// Elastic tangential force on grain i of each pair (the stored spring f_te) [N].
   Eigen::Matrix3Xd& tangential_spring() { return tangential_spring_; }
   const Eigen::Matrix3Xd& tangential_spring() const { return tangential_spring_; }

@@ -1,6 +1,8 @@
 #include "system/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,19 +34,20 @@ Simulation::Simulation(Particles particles, PeriodicCell cell, Material material
   }
   configure_scene();
   if (options.time_step > 0.0) {
-    time_step_ = options.time_step;
+    requested_time_step_ = options.time_step;
   } else {
     // The automatic step includes the tangential–rotational mode even at μ = 0, so that a
     // protocol may switch friction on without the step becoming unstable.
-    time_step_ = options.safety_factor * critical_time_step(material_, particles_, true);
+    requested_time_step_ = options.safety_factor * critical_time_step(material_, particles_, true);
   }
   require_stable_time_step();
+  update_time_step();
 }
 
 Simulation::Simulation(const State& state)
     : cell_(state.reference_lengths, state.strain),
       material_(state.material),
-      time_step_(state.time_step),
+      requested_time_step_(state.time_step),
       forced_time_step_(state.forced_time_step),
       spatial_sort_(state.spatial_sort),
       health_(state.health),
@@ -69,12 +72,13 @@ Simulation::Simulation(const State& state)
   particles_.update_inverses();
   neighbors_ = NeighborList::from_snapshot(state.neighbors, particles_);
   configure_scene();
+  update_time_step();  // the same limit as at the last rebuild: it depends on the list only
 }
 
 State Simulation::save() const {
   State s;
   s.material = material_;
-  s.time_step = time_step_;
+  s.time_step = requested_time_step_;
   s.forced_time_step = forced_time_step_;
   s.spatial_sort = spatial_sort_;
   s.health = health_;
@@ -112,17 +116,33 @@ double Simulation::stable_time_step() const {
 
 void Simulation::require_stable_time_step() const {
   const double limit = stable_time_step();
-  if (!(time_step_ > 0.0) || !std::isfinite(time_step_)) {
+  if (!(requested_time_step_ > 0.0) || !std::isfinite(requested_time_step_)) {
     throw std::invalid_argument("time step must be positive and finite");
   }
-  if (time_step_ > limit && !forced_time_step_) {
+  if (requested_time_step_ > limit && !forced_time_step_) {
     std::ostringstream msg;
-    msg << "time step " << time_step_ << " s is above the stable limit " << limit
+    msg << "time step " << requested_time_step_ << " s is above the stable limit " << limit
         << " s of this material and scene (two-grain "
         << (scene_.friction ? "tangential-rotational" : "normal")
         << " mode, damped); choose a smaller step or force it explicitly";
     throw std::invalid_argument(msg.str());
   }
+}
+
+void Simulation::update_time_step() {
+  // From the list's build positions and lengths, not the current ones, so that a restored state
+  // (which keeps the list) finds the same limit bit for bit.
+  packing_time_step_ = PackingTimeStep{};
+  packing_time_step_.limit = std::numeric_limits<double>::infinity();
+  if (neighbors_.build_count() > 0) {
+    const auto& at = neighbors_.build_position();
+    const auto& lengths = neighbors_.build_lengths();
+    packing_time_step_ = jam::core::packing_time_step(
+        material_, particles_, at, lengths,
+        touching_pairs(at, particles_.radius, lengths, neighbors_), scene_.friction);
+  }
+  time_step_ = forced_time_step_ ? requested_time_step_
+                                 : std::min(requested_time_step_, packing_time_step_.limit);
 }
 
 void Simulation::set_strain_rate(const Eigen::Vector3d& strain_rate) {
@@ -150,6 +170,7 @@ void Simulation::set_friction(double friction) {
     neighbors_.clear_history();
   }
   loaded_since_check_ = true;
+  update_time_step();  // friction stiffens every contact's tangential-rotational mode
 }
 
 void Simulation::set_health_limits(const HealthLimits& limits) {
@@ -195,6 +216,7 @@ void Simulation::advance(Observation* observation) {
       throw NumericalBlowUp("non-finite grain position at a neighbour rebuild", step_);
     }
     neighbors_.build(particles_, cell_, spatial_sort_);
+    update_time_step();
   }
   PeriodicCell next = cell_;
   const Eigen::Vector3d stretch = next.advance(time_step_, neighbors_.minimum_side());

@@ -8,6 +8,7 @@
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/scene.hpp"
+#include "integrate/packing_time_step.hpp"
 #include "io/state.hpp"
 #include "material/material.hpp"
 #include "neighbor/neighbor_list.hpp"
@@ -19,17 +20,21 @@ namespace jam::core {
 
 /// How a simulation steps; every field has a default a user need not touch.
 struct SimulationOptions {
-  double time_step = 0.0;        ///< [s]; 0 chooses safety_factor × the stable limit
-  double safety_factor = 0.2;    ///< fraction of the stable limit used when time_step is 0
-  bool force_time_step = false;  ///< allow a time_step above the stable limit
-  double skin = 0.05;            ///< neighbour-list skin as a fraction of the largest diameter
-  bool spatial_sort = true;      ///< reorder grains along the cell-list bins at each build
+  double time_step = 0.0;      ///< [s]; 0 chooses safety_factor × the pair's stable limit
+  double safety_factor = 0.2;  ///< fraction of the pair's stable limit used when time_step is 0
+  /// Take time_step as given: allowed above the pair's limit, never lowered to the packing's.
+  bool force_time_step = false;
+  double skin = 0.05;        ///< neighbour-list skin as a fraction of the largest diameter
+  bool spatial_sort = true;  ///< reorder grains along the cell-list bins at each build
   HealthLimits health;
 };
 
 /// A specimen advanced by the leapfrog scheme in a periodic cell with a diagonal velocity
 /// gradient. Each step: rebuild the list if due, evaluate contacts at t with velocities at
-/// t−Δt/2, kick and drift, deform the cell. Throws NumericalBlowUp, CellTooSmall.
+/// t−Δt/2, kick and drift, deform the cell. The step in use is the requested one, lowered to the
+/// packing's stable limit (packing_time_step, recomputed at each rebuild and friction change)
+/// where grains with many contacts need it, unless the step was forced. Throws NumericalBlowUp,
+/// CellTooSmall.
 class Simulation {
  public:
   /// A simulation of the grains in the cell. Throws std::invalid_argument when the material is
@@ -62,10 +67,15 @@ class Simulation {
   const Material& material() const { return material_; }
   const NeighborList& neighbors() const { return neighbors_; }
   const Scene& scene() const { return scene_; }
-  /// Time step [s].
+  /// Time step in use [s]: the requested one, or the packing's limit where that is lower.
   double time_step() const { return time_step_; }
-  /// Stable limit of the current scene [s] (see critical_time_step).
+  /// Time step requested [s] (fixed, or safety_factor × the pair's limit).
+  double requested_time_step() const { return requested_time_step_; }
+  /// Stable limit of an isolated pair in the current scene [s] (see critical_time_step).
   double stable_time_step() const;
+  /// Stable limit of the packing at the last neighbour rebuild [s] and the grain that sets it
+  /// (infinite before the first rebuild or without contacts).
+  const PackingTimeStep& packing_time_step() const { return packing_time_step_; }
   std::int64_t step_count() const { return step_; }
   /// Simulated time [s].
   double time() const { return time_; }
@@ -76,6 +86,7 @@ class Simulation {
   void check_health(const Observation& observation);
   void configure_scene();
   void require_stable_time_step() const;
+  void update_time_step();
 
   Particles particles_;
   PeriodicCell cell_;
@@ -83,8 +94,10 @@ class Simulation {
   NeighborList neighbors_;
   Scene scene_;
   PairConstants uniform_constants_;
+  double requested_time_step_ = 0.0;
   double time_step_ = 0.0;
   bool forced_time_step_ = false;
+  PackingTimeStep packing_time_step_;
   bool spatial_sort_ = true;
   HealthLimits health_;
   std::int64_t step_ = 0;

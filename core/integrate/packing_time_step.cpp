@@ -1,0 +1,120 @@
+#include "integrate/packing_time_step.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "contact/contact_law.hpp"
+
+namespace jam::core {
+
+namespace {
+
+/// One grain's 6×6 sum of its contacts for one kind of coefficient (springs or dashpots), kept as
+/// its translation block, rotation block and the vector w of the coupling block −[w]×.
+struct GrainBlocks {
+  Eigen::Matrix3d translation = Eigen::Matrix3d::Zero();  ///< Σ k_n·nnᵀ + k_t·(I − nnᵀ)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();     ///< Σ k_t·a²·(I − nnᵀ)
+  Eigen::Vector3d coupling = Eigen::Vector3d::Zero();     ///< Σ k_t·a·n, n towards the partner
+  std::int64_t contacts = 0;
+
+  void add(const Eigen::Vector3d& n, double normal, double tangential, double arm) {
+    const Eigen::Matrix3d nn = n * n.transpose();
+    const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - nn;
+    translation += normal * nn + tangential * across;
+    rotation += tangential * arm * arm * across;
+    coupling += tangential * arm * n;
+    ++contacts;
+  }
+
+  /// Upper bound of λ_max(M^-½ G M^-½) for the grain of mass m [kg] and inertia I [kg·m²]: the
+  /// largest eigenvalue of [[‖A‖/m, |w|/√(mI)], [|w|/√(mI), ‖B‖/I]].
+  double largest_eigenvalue_bound(double mass, double inertia) const {
+    const double a = largest(translation) / mass;
+    const double b = largest(rotation) / inertia;
+    const double c = coupling.norm() / std::sqrt(mass * inertia);
+    const double mean = 0.5 * (a + b), half_gap = 0.5 * (a - b);
+    return mean + std::sqrt(half_gap * half_gap + c * c);
+  }
+
+  static double largest(const Eigen::Matrix3d& m) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(m, Eigen::EigenvaluesOnly);
+    return std::max(solver.eigenvalues()(2), 0.0);
+  }
+};
+
+Eigen::Vector3d minimum_image(Eigen::Vector3d d, const Eigen::Vector3d& lengths) {
+  for (int k = 0; k < 3; ++k) {
+    d[k] -= lengths[k] * std::nearbyint(d[k] / lengths[k]);
+  }
+  return d;
+}
+
+}  // namespace
+
+PackingTimeStep packing_time_step(
+    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
+    const Eigen::Vector3d& lengths,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction) {
+  PackingTimeStep result;
+  result.limit = std::numeric_limits<double>::infinity();
+  if (contacts.empty()) {
+    return result;
+  }
+  const auto n = static_cast<std::size_t>(particles.size());
+  std::vector<GrainBlocks> stiffness(n), damping(n);
+  for (const auto& [g, b] : contacts) {
+    const double rg = particles.radius[g], rb = particles.radius[b];
+    const PairConstants pc = pair_constants(material, rg, rb, particles.mass[g], particles.mass[b]);
+    const double kt = with_friction ? pc.tangential_stiffness : 0.0;
+    const double ct = with_friction ? pc.tangential_dashpot : 0.0;
+    const Eigen::Vector3d normal =
+        minimum_image(positions.col(b) - positions.col(g), lengths).normalized();
+    stiffness[g].add(normal, pc.normal_stiffness, kt, rg);
+    stiffness[b].add(-normal, pc.normal_stiffness, kt, rb);
+    damping[g].add(normal, pc.normal_dashpot, ct, rg);
+    damping[b].add(-normal, pc.normal_dashpot, ct, rb);
+  }
+  double largest_stiffness = 0.0, largest_damping = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (stiffness[i].contacts == 0) {
+      continue;
+    }
+    const double mass = particles.mass[static_cast<Eigen::Index>(i)];
+    const double inertia = 1.0 / particles.inverse_inertia[static_cast<Eigen::Index>(i)];
+    const double k = stiffness[i].largest_eigenvalue_bound(mass, inertia);
+    if (k > largest_stiffness) {
+      largest_stiffness = k;
+      result.grain = static_cast<std::int64_t>(i);
+      result.contacts = stiffness[i].contacts;
+    }
+    largest_damping = std::max(largest_damping, damping[i].largest_eigenvalue_bound(mass, inertia));
+  }
+  const double k_bar = 2.0 * largest_stiffness, c_bar = 2.0 * largest_damping;
+  result.limit = (std::sqrt(c_bar * c_bar + 4.0 * k_bar) - c_bar) / k_bar;
+  return result;
+}
+
+std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::Matrix3Xd& positions,
+                                                                  const Eigen::VectorXd& radius,
+                                                                  const Eigen::Vector3d& lengths,
+                                                                  const NeighborList& list) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  const auto& row_start = list.row_start();
+  const auto& partner = list.partner();
+  for (std::int32_t g = 0; g + 1 < static_cast<std::int32_t>(row_start.size()); ++g) {
+    for (std::int32_t k = row_start[g]; k < row_start[g + 1]; ++k) {
+      const std::int32_t b = partner[k];
+      const double reach = radius[g] + radius[b];
+      const Eigen::Vector3d d = minimum_image(positions.col(b) - positions.col(g), lengths);
+      if (d.squaredNorm() < reach * reach) {
+        pairs.emplace_back(g, b);
+      }
+    }
+  }
+  return pairs;
+}
+
+}  // namespace jam::core

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Stable time step of a packing from what each grain carries (SPEC §1; the idea of PFC's and
+/// Yade's GlobalStiffnessTimeStepper, made a bound).
+///
+/// Linearised about the current contacts, the grains obey M ẍ + C ẋ + K x = 0 with x the 6N
+/// translations and rotations, K = Σ_c B_cᵀ D_c B_c and C likewise with the dashpots. The
+/// leapfrog scheme with the dashpot on the half-step velocity is stable for a mode of stiffness
+/// k_x = xᵀKx/xᵀMx and damping c_x = xᵀCx/xᵀMx when Δt²·k_x + 2Δt·c_x < 4. Each contact couples
+/// two grains, so (Cauchy–Schwarz) xᵀKx ≤ 2 Σ_i x_iᵀ G_i x_i with G_i the grain's own 6×6 sum of
+/// its contacts: k_x ≤ K̄ = 2 max_i λ_max(M_i^-½ G_i M_i^-½), and c_x ≤ C̄ likewise. Then
+/// Δt < (√(C̄² + 4K̄) − C̄)/K̄. For an isolated pair this is exactly the pair limit of both modes
+/// (normal, and tangential–rotational with 1/m_eff = 1/m_g + 1/m_b + R_g²/I_g + R_b²/I_b); for a
+/// grain with many contacts it is lower. The 6×6 eigenvalue is bounded through its translation,
+/// rotation and coupling blocks, so the bound never exceeds the true limit.
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "material/material.hpp"
+#include "neighbor/neighbor_list.hpp"
+#include "particles/particles.hpp"
+
+namespace jam::core {
+
+/// The packing's stable step and the grain that sets it.
+struct PackingTimeStep {
+  double limit = 0.0;         ///< [s]; infinite without contacts
+  std::int64_t grain = -1;    ///< storage index of the stiffest grain, −1 without contacts
+  std::int64_t contacts = 0;  ///< contacts of that grain
+};
+
+/// Stable time step [s] of the grains (radii, masses, inertias from particles) at positions [m]
+/// in a periodic cuboid of side lengths [m], with the given touching pairs (storage indices,
+/// compared through the minimum image). Lever arms are taken as the radii (the true arm R − δ/2
+/// is shorter, so the bound stays safe); friction off drops the tangential springs and dashpots.
+/// Cost: one pass over the contacts and a few 3×3 eigenvalues per grain.
+PackingTimeStep packing_time_step(
+    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
+    const Eigen::Vector3d& lengths,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction);
+
+/// Pairs of the list whose grains of the given radii [m] overlap at positions [m] in a cuboid of
+/// side lengths [m] (storage indices, g < b), by the minimum image.
+std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::Matrix3Xd& positions,
+                                                                  const Eigen::VectorXd& radius,
+                                                                  const Eigen::Vector3d& lengths,
+                                                                  const NeighborList& list);
+
+}  // namespace jam::core
