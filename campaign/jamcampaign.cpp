@@ -29,10 +29,13 @@ int main(int argc, char** argv) {
   std::string campaign_path;
   jam::campaign::RunOptions options;
   bool dry_run = false;
+  std::string format = "text";
   app.add_option("campaign", campaign_path, "campaign file (JSON)")->required();
   app.add_option("--store", options.store_path,
                  "store file (default: <campaign name>.h5 in the current folder)");
   app.add_flag("--dry-run", dry_run, "list the expanded jobs and the cost estimate; run nothing");
+  app.add_option("--format", format, "how the plan is printed: text, or json (one object)")
+      ->check(CLI::IsMember({"text", "json"}));
   app.add_option("--checkpoint-seconds", options.checkpoint_seconds,
                  "wall time between a running job's checkpoints [s]")
       ->check(CLI::PositiveNumber);
@@ -57,7 +60,9 @@ int main(int argc, char** argv) {
   if (options.store_path.empty()) {
     options.store_path = plan.name + ".h5";
   }
-  if (rank == 0) {
+  if (rank == 0 && format == "json") {
+    std::cout << jam::campaign::plan_summary_json(plan).dump(1) << std::endl;
+  } else if (rank == 0) {
     jam::campaign::print_plan_summary(std::cout, plan, ranks, dry_run);
   }
   if (dry_run) {

@@ -66,4 +66,34 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, int ranks, 
          "phi = 0.64, shear to its minimum strain: a rough guide)\n";
 }
 
+nlohmann::json plan_summary_json(const CampaignPlan& plan) {
+  nlohmann::json sets = nlohmann::json::array();
+  double total = 0.0;
+  for (const auto& set : plan.sets) {
+    double particle_steps = 0.0;
+    std::int64_t grains = 0;
+    for (const std::size_t k : set.jobs) {
+      particle_steps += plan.jobs[k].estimated_steps * static_cast<double>(plan.jobs[k].grains);
+      grains = std::max(grains, plan.jobs[k].grains);
+    }
+    total += particle_steps;
+    sets.push_back({{"name", set.name},
+                    {"jobs", set.jobs.size()},
+                    {"largest_grains", grains},
+                    {"particle_steps", particle_steps},
+                    {"core_hours", particle_steps / measured_particle_steps_per_second / 3600.0}});
+  }
+  return {{"campaign", plan.name},
+          {"hash", plan.hash},
+          {"file", plan.source_file},
+          {"jobs", plan.jobs.size()},
+          {"particle_steps", total},
+          {"core_hours", total / measured_particle_steps_per_second / 3600.0},
+          {"particle_steps_per_second", measured_particle_steps_per_second},
+          {"basis",
+           "relaxations counted at 2e5 steps, compressions to a target p' as ending at phi = "
+           "0.64, shear to its minimum strain: a rough guide"},
+          {"sets", sets}};
+}
+
 }  // namespace jam::campaign
