@@ -18,9 +18,11 @@ add_library(jam_campaign
   store/hdf5_fields.cpp
   store/row_datasets.cpp
   store/store_layout.cpp
+  store/store_identity.cpp
   store/store.cpp
   store/store_reader.cpp
   run/job_files.cpp
+  run/set_aside.cpp
   run/store_lock.cpp
   run/interrupts.cpp
   run/job_execution.cpp

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -16,6 +15,7 @@
 #include "run/job_execution.hpp"
 #include "run/job_files.hpp"
 #include "run/scheduler.hpp"
+#include "run/set_aside.hpp"
 #include "run/store_lock.hpp"
 #include "store/store.hpp"
 
@@ -48,12 +48,11 @@ std::string describe(const PlannedJob& job) {
 }
 
 // Moves a damaged store aside, so that a new one can be built from the job files.
-void set_aside(const std::string& path, const std::string& why) {
-  const std::string aside = path + ".damaged-" + std::to_string(std::time(nullptr));
-  std::filesystem::rename(path, aside);
+void set_aside_store(const std::string& path, const std::string& why) {
+  const std::filesystem::path aside = set_aside(path, "damaged");
   std::filesystem::remove(write_marker(path));
-  std::cout << "jamcampaign: " << why << "; moved to " << aside << ", rebuilding the store from "
-            << path << ".jobs/" << std::endl;
+  std::cout << "jamcampaign: " << why << "; moved to " << aside.string()
+            << ", rebuilding the store from " << path << ".jobs/" << std::endl;
 }
 
 // Opens the store, rebuilding a damaged one.
@@ -61,7 +60,7 @@ Store open_store(const CampaignPlan& plan, const std::string& path) {
   try {
     return Store(path, plan);
   } catch (const StoreDamaged& e) {
-    set_aside(path, e.what());
+    set_aside_store(path, e.what());
     return Store(path, plan);
   }
 }
@@ -186,7 +185,7 @@ class Master {
     try {
       import_once();
     } catch (const StoreError& e) {
-      set_aside(options_.store_path, std::string("cannot write the store: ") + e.what());
+      set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
       import_once();
     }
@@ -216,7 +215,7 @@ class Master {
     try {
       write();
     } catch (const StoreError& e) {
-      set_aside(options_.store_path, std::string("cannot write the store: ") + e.what());
+      set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
       import_job_files();
     }
@@ -380,7 +379,9 @@ int run_master(const CampaignPlan& plan, const RunOptions& options, MPI_Comm com
 }
 
 void run_worker(const CampaignPlan& plan, const RunOptions& options, MPI_Comm comm) {
-  const JobFiles files(options.store_path);
+  // The job folder is the master's to create, once it has accepted the store: a refused store
+  // path gets nothing written beside it.
+  std::optional<JobFiles> files;
   const auto stop_requested = [comm] {
     if (interrupt_requested() || launcher_lost()) {
       return true;
@@ -404,7 +405,10 @@ void run_worker(const CampaignPlan& plan, const RunOptions& options, MPI_Comm co
     if (job < 0) {
       return;
     }
-    const Execution e = execute_job(plan, static_cast<std::size_t>(job), files, control);
+    if (!files) {
+      files.emplace(options.store_path);
+    }
+    const Execution e = execute_job(plan, static_cast<std::size_t>(job), *files, control);
     const std::string text = to_json(static_cast<std::size_t>(job), e).dump();
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, report_tag, comm);
   }
@@ -416,17 +420,19 @@ int run_campaign(const CampaignPlan& plan, const RunOptions& options, MPI_Comm c
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  if (ranks == 1) {
-    return run_alone(plan, options);
+  if (ranks > 1) {
+    remember_launcher();
   }
-  remember_launcher();
   // The master opens the store first; if it cannot, every rank stops with its status.
   int status = ExitStatus::complete;
   if (rank == 0) {
     try {
-      status = run_master(plan, options, comm, ranks);
+      // Whatever is at the store path and is not this campaign's store is refused before anything
+      // is written beside it (no lock file, no job folder).
+      inspect_store(options.store_path, plan);
+      status = ranks == 1 ? run_alone(plan, options) : run_master(plan, options, comm, ranks);
     } catch (const StoreError& e) {
-      // Refused before any job was handed out (another campaign's store, or one in use):
+      // Refused before any job was handed out (not this campaign's store, or one in use):
       // the workers are idle and exit cleanly.
       if (!dynamic_cast<const StoreMismatch*>(&e) && !dynamic_cast<const StoreBusy*>(&e)) {
         throw;

@@ -7,7 +7,6 @@
 #include <array>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
@@ -49,10 +48,12 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   const Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, file_access().get()),
                     H5Fclose, path + ": cannot create the store");
   const hid_t root = file.get();
+  // The identity first: it then lies in the file's first kilobyte, where inspect_store still
+  // finds it in a store cut short.
   write_attribute(root, "format", std::string(store_format));
+  write_attribute(root, "campaign_hash", plan.hash);
   write_attribute(root, "format_version", store_format_version);
   write_attribute(root, "campaign_name", plan.name);
-  write_attribute(root, "campaign_hash", plan.hash);
   write_attribute(root, "campaign_file", plan.source_file);
   write_attribute(root, "conventions",
                   std::string("SI units unless a dataset's unit attribute says otherwise; "
@@ -113,30 +114,23 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
     e.source_index = job.source ? static_cast<std::int64_t>(job.source->job) : -1;
     e.estimated_steps = job.estimated_steps;
   }
-  if (!std::filesystem::exists(path)) {
+  const StoreInspection found = inspect_store(path, plan);
+  if (found.finding == StoreFinding::damaged_this_campaign) {
+    throw StoreDamaged(found.why);
+  }
+  if (found.finding == StoreFinding::absent) {
     const std::string creating = path + ".creating";
     create_layout(creating, plan, entries_);
     std::filesystem::rename(creating, path);
   }
-  if (std::ifstream marker(write_marker(path)); marker) {
-    std::string hash;
-    marker >> hash;
-    if (hash == plan.hash) {
-      // Never open a file whose metadata a kill may have left half-written: HDF5 can crash on
-      // it. The job files rebuild it.
-      throw StoreDamaged(path + ": the last write to it was interrupted");
-    }
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw StoreDamaged(path + ": not an HDF5 file (or damaged)");
-  }
-  check_identity(plan);
   open();
   const hid_t root = file_.get();
   try {
     const Handle type = job_table_type();
     if (dataset_shape(root, "/jobs/table").first != entries_.size()) {
-      throw StoreDamaged(path + ": the job table does not have one row per job");
+      throw StoreDamaged(
+          path +
+          ": a damaged store of this campaign (its job table does not have one row per job)");
     }
     std::vector<JobTableEntry> stored(entries_.size());
     read_dataset(root, "/jobs/table", type.get(), stored.data());
@@ -148,7 +142,7 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
       std::memcpy(entries_[k].failure, stored[k].failure, sizeof stored[k].failure);
     }
   } catch (const StoreError& e) {
-    throw StoreDamaged(path + ": damaged store (" + e.what() + ")");
+    throw StoreDamaged(path + ": a damaged store of this campaign (" + e.what() + ")");
   }
   try {
     for (const auto& job : plan.jobs) {
@@ -158,28 +152,7 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
     }
     close();
   } catch (const StoreError& e) {
-    throw StoreDamaged(path + ": damaged store (" + e.what() + ")");
-  }
-}
-
-void Store::check_identity(const CampaignPlan& plan) const {
-  // Read-only and before any write marker: a store of another campaign is left as it was.
-  const hid_t opened = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, file_access().get());
-  if (opened < 0) {
-    throw StoreDamaged(path_ + ": HDF5 cannot open it (damaged, or locked by another process)");
-  }
-  const Handle file(opened, H5Fclose, path_);
-  const hid_t root = file.get();
-  if (!has_attribute(root, "format") || read_string_attribute(root, "format") != store_format) {
-    throw StoreMismatch(path_ + ": not a jamcampaign store; give another --store");
-  }
-  const std::string hash = read_string_attribute(root, "campaign_hash");
-  if (hash != plan.hash) {
-    throw StoreMismatch(path_ + ": this store holds campaign '" +
-                        read_string_attribute(root, "campaign_name") + "' (hash " + hash +
-                        ", from " + read_string_attribute(root, "campaign_file") +
-                        "), not campaign '" + plan.name + "' (hash " + plan.hash + ") of " +
-                        plan.source_file + "; give another --store or remove this one");
+    throw StoreDamaged(path + ": a damaged store of this campaign (" + e.what() + ")");
   }
 }
 

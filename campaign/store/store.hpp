@@ -10,21 +10,10 @@
 #include "plan/campaign_plan.hpp"
 #include "protocol/job.hpp"
 #include "store/hdf5_handle.hpp"
+#include "store/store_identity.hpp"
 #include "store/store_layout.hpp"
 
 namespace jam::campaign {
-
-/// The store at this path holds another campaign.
-class StoreMismatch : public StoreError {
- public:
-  using StoreError::StoreError;
-};
-
-/// The file exists but cannot be opened or read as a store (for example a write cut by SIGKILL).
-class StoreDamaged : public StoreError {
- public:
-  using StoreError::StoreError;
-};
 
 /// How a job ended, for the job table.
 struct JobRecord {
@@ -41,8 +30,8 @@ class Store {
  public:
   /// Opens the store of plan at path, or creates it (atomically: a temporary file renamed) when
   /// there is none. A job group left half-written by an interrupted write is removed. Throws
-  /// StoreMismatch for a store of another campaign, StoreDamaged for an unreadable file or one
-  /// whose write marker says a write of this campaign was interrupted.
+  /// StoreMismatch for anything at path that is not a store of this campaign (inspect_store),
+  /// StoreDamaged for a store of this campaign that cannot be opened or read.
   Store(const std::string& path, const CampaignPlan& plan);
 
   /// The status of each job, by campaign index.
@@ -59,7 +48,6 @@ class Store {
   const std::string& path() const { return path_; }
 
  private:
-  void check_identity(const CampaignPlan& plan) const;
   void open();
   void close();                                 // flushes
   Handle new_job_group(const PlannedJob& job);  // emptied, with the job's identity attributes

@@ -28,3 +28,9 @@ add_test(NAME campaign.failed_jobs_are_recorded
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure_test.sh $<TARGET_FILE:jamcampaign>
                  $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/failing.json)
 set_tests_properties(campaign.failed_jobs_are_recorded PROPERTIES TIMEOUT 120 LABELS mpi)
+
+# What is not a store of this campaign is refused (status 2), untouched, nothing written beside it.
+add_test(NAME campaign.foreign_paths_are_refused
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/refusal_test.sh $<TARGET_FILE:jamcampaign>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.foreign_paths_are_refused PROPERTIES TIMEOUT 240 LABELS mpi)

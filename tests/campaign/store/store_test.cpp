@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "protocol/job_runner.hpp"
 #include "store/store_reader.hpp"
@@ -191,6 +194,70 @@ TEST_F(StoreTest, InterruptedWriteIsReportedDamagedWithoutOpeningTheFile) {
   // A marker of another campaign's write does not make this one's store damaged.
   std::ofstream(write_marker(path_)) << "0123456789abcdef\n";
   EXPECT_NO_THROW(Store(path_, *plan_));
+}
+
+std::string contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST_F(StoreTest, WhatIsNotAStoreIsRefusedAndLeftAlone) {
+  // A text file (the campaign file itself among them), a plain HDF5 file, a folder, a device
+  // and a FIFO: each refused without being opened for writing, renamed or replaced.
+  const std::string text = (folder_ / "notes.txt").string();
+  std::ofstream(text) << "my notes\n";
+  const std::string plain = (folder_ / "plain.h5").string();
+  {
+    const Handle file(H5Fcreate(plain.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                      "create");
+  }
+  const std::string plain_bytes = contents(plain);
+  const std::string fifo = (folder_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  fs::create_directories(folder_ / "folder");
+  for (const std::string& path : {text, std::string(JAM_TINY_CAMPAIGN), plain,
+                                  (folder_ / "folder").string(), std::string("/dev/null"), fifo}) {
+    const std::string before = fs::is_regular_file(path) ? contents(path) : "";
+    try {
+      Store store(path, *plan_);
+      FAIL() << path << " was taken for a store";
+    } catch (const StoreMismatch& e) {
+      EXPECT_NE(std::string(e.what()).find("left as it is"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::exists(path)) << path;
+    if (fs::is_regular_file(path)) {
+      EXPECT_EQ(contents(path), before) << path;
+    }
+    EXPECT_FALSE(fs::exists(write_marker(path))) << path;
+  }
+  EXPECT_EQ(contents(plain), plain_bytes);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_directory(folder_ / "folder"));
+}
+
+TEST_F(StoreTest, AStoreTooShortToShowItsIdentityIsRefusedNotSetAside) {
+  { Store store(path_, *plan_); }
+  fs::resize_file(path_, 64);  // the signature survives, the identity attributes do not
+  EXPECT_THROW(Store(path_, *plan_), StoreMismatch);
+  EXPECT_EQ(fs::file_size(path_), 64u);
+}
+
+TEST_F(StoreTest, ADamagedStoreNamesItsProofOfIdentity) {
+  {
+    Store store(path_, *plan_);
+    store.write_done(plan_->jobs[2], *result_, {JobStatus::done, 0, 0.5, result_->steps, ""});
+  }
+  fs::resize_file(path_, 1000);
+  try {
+    Store store(path_, *plan_);
+    FAIL();
+  } catch (const StoreDamaged& e) {
+    EXPECT_NE(std::string(e.what()).find("a damaged store of this campaign"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find(plan_->hash), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
