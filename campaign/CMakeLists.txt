@@ -24,6 +24,7 @@ add_library(jam_campaign
   run/job_files.cpp
   run/set_aside.cpp
   run/store_lock.cpp
+  run/store_path.cpp
   run/interrupts.cpp
   run/job_execution.cpp
   run/scheduler.cpp

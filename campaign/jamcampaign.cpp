@@ -11,6 +11,7 @@
 #include "plan/plan_summary.hpp"
 #include "run/campaign_run.hpp"
 #include "run/interrupts.hpp"
+#include "run/store_path.hpp"
 #include "store/store.hpp"
 
 int main(int argc, char** argv) {
@@ -56,6 +57,16 @@ int main(int argc, char** argv) {
   }
   if (options.store_path.empty()) {
     options.store_path = plan.name + ".h5";
+  }
+  try {
+    // One spelling for every path to the same store: a symbolic link or ".." cannot give two
+    // masters two locks on one store.
+    options.store_path = jam::campaign::resolved_store_path(options.store_path);
+  } catch (const std::exception& e) {
+    if (rank == 0) {
+      std::cerr << "jamcampaign: --store " << e.what() << std::endl;
+    }
+    return finish(jam::campaign::ExitStatus::bad_input);
   }
   if (rank == 0) {
     jam::campaign::print_plan_summary(std::cout, plan, ranks, dry_run);

@@ -2,7 +2,8 @@
 /// @file
 /// One campaign run per store: an exclusive lock on STORE.lock, held by the master for the whole
 /// run, so that a second jamcampaign on the same store stops instead of rebuilding it under the
-/// first.
+/// first. STORE is the resolved path (resolved_store_path): whatever spelling reaches the store
+/// (a symbolic link, "..", a bind mount of its folder) reaches the same lock file.
 
 #include <string>
 

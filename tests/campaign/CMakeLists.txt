@@ -34,3 +34,9 @@ add_test(NAME campaign.foreign_paths_are_refused
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/refusal_test.sh $<TARGET_FILE:jamcampaign>
                  ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
 set_tests_properties(campaign.foreign_paths_are_refused PROPERTIES TIMEOUT 240 LABELS mpi)
+
+# The lock is on the resolved store path: a symbolic link or ".." cannot make two masters.
+add_test(NAME campaign.lock_holds_for_every_spelling
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/lock_test.sh $<TARGET_FILE:jamcampaign>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.lock_holds_for_every_spelling PROPERTIES TIMEOUT 120 LABELS mpi)

@@ -1,0 +1,31 @@
+#!/bin/bash
+# The store's lock holds whatever spelling reaches the store: while one jamcampaign runs on
+# real.h5, a second one given a symbolic link to it, or a path through "..", stops with status 4
+# and leaves the first alone; the link is still a link afterwards.
+# Usage: lock_test.sh JAMCAMPAIGN CAMPAIGN.json
+set -u
+jamcampaign=$(realpath "$1") campaign=$(realpath "$2")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+mkdir sub other
+"$jamcampaign" "$campaign" --store sub/real.h5 > first.log 2>&1 &
+first=$!
+for wait in $(seq 1 200); do [ -e sub/real.h5 ] && break; sleep 0.05; done
+[ -e sub/real.h5 ] || fail "the first run made no store"
+ln -s sub/real.h5 link.h5
+ln -s ../sub other/folder-link
+for spelling in link.h5 other/../sub/real.h5 ./sub/./real.h5 other/folder-link/real.h5; do
+  kill -0 "$first" 2>/dev/null || fail "the first run ended before $spelling was tried; the test proves nothing"
+  timeout 60 "$jamcampaign" "$campaign" --store "$spelling" > second.log 2>&1; status=$?
+  [ "$status" -eq 4 ] || fail "--store $spelling beside a running campaign gave status $status, not 4: $(tail -3 second.log)"
+  grep -q "another jamcampaign is running" second.log || fail "no message about the busy store for $spelling"
+done
+wait "$first" || fail "the first run failed: $(tail -5 first.log)"
+[ -L link.h5 ] || fail "the symbolic link was replaced"
+[ -e sub/real.h5.jobs ] && fail "job files left after a complete campaign"
+compgen -G "sub/real.h5.damaged-*" > /dev/null && fail "the store was set aside"
+[ -e link.h5.jobs ] && fail "a job folder beside the link"
+echo "ok: a symbolic link, '..', './' and a linked folder reach the same lock"
