@@ -52,6 +52,9 @@ struct Row {
   static Row of(const Observation& o, double young_modulus, std::int32_t stage);
 };
 
+/// The store's name of the first column of r that is not finite (NaN or ±inf), or nullptr.
+const char* first_non_finite(const Row& r);
+
 /// How a stage ended.
 struct StageOutcome {
   std::string stage;  ///< insert, relax, set_friction, isotropic, shear, save

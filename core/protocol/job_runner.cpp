@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 namespace jam::core {
 
@@ -28,6 +29,35 @@ Row Row::of(const Observation& o, double young_modulus, std::int32_t stage) {
   r.friction = o.friction;
   r.stage = stage;
   return r;
+}
+
+const char* first_non_finite(const Row& r) {
+  const std::pair<const char*, double> columns[] = {
+      {"time", r.time},
+      {"strain_1", r.strain[0]},
+      {"strain_2", r.strain[1]},
+      {"strain_3", r.strain[2]},
+      {"solid_fraction", r.solid_fraction},
+      {"stress_xx", r.stress[0]},
+      {"stress_yy", r.stress[1]},
+      {"stress_zz", r.stress[2]},
+      {"stress_xy", r.stress[3]},
+      {"stress_xz", r.stress[4]},
+      {"stress_yz", r.stress[5]},
+      {"p", r.pressure},
+      {"q", r.deviatoric},
+      {"z", r.coordination},
+      {"z4", r.non_rattler_coordination},
+      {"rattler_fraction", r.rattler_fraction},
+      {"kinetic_energy", r.kinetic_energy},
+      {"unbalanced_force_ratio", r.unbalanced_force_ratio},
+      {"friction", r.friction}};
+  for (const auto& [name, value] : columns) {
+    if (!std::isfinite(value)) {
+      return name;
+    }
+  }
+  return nullptr;
 }
 
 namespace {
@@ -159,8 +189,15 @@ void JobRunner::record(const Observation& o, bool force) {
   if (!due || (!result_.rows.empty() && result_.rows.back().step == o.step)) {
     return;
   }
-  result_.rows.push_back(
-      Row::of(o, job_.material.young_modulus, static_cast<std::int32_t>(progress_.stage)));
+  const Row row =
+      Row::of(o, job_.material.young_modulus, static_cast<std::int32_t>(progress_.stage));
+  if (const char* column = first_non_finite(row)) {
+    // A number that is not finite is never recorded: the job fails with its reason.
+    throw NumericalBlowUp("non-finite recorded value " + std::string(column) + " in stage " +
+                              std::to_string(progress_.stage),
+                          o.step);
+  }
+  result_.rows.push_back(row);
   progress_.last_row_strain = o.strain;
   progress_.last_row_time = o.time;
 }

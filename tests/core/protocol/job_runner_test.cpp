@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -122,6 +123,38 @@ TEST(JobRunner, AStageListWithoutInsertNeedsAStartingSpecimen) {
   EXPECT_THROW(JobRunner{job}, std::invalid_argument);
   job.stages = {SetFrictionStage{0.5}, InsertStage{}};
   EXPECT_THROW(JobRunner{job}, std::invalid_argument);
+}
+
+TEST(JobRunner, ANonFiniteRecordedValueFailsTheJobAndIsNeverRecorded) {
+  // E = 1e300 makes the stresses overflow: q/E is inf, the unbalanced-force ratio NaN.
+  Job job;
+  job.material.young_modulus = 1e300;
+  job.stages = {InsertStage{0.6, kSide, 3}, quick_relax(0.0, 2000)};
+  JobRunner runner(job);
+  try {
+    runner.run_to_end();
+    FAIL() << "a job recording non-finite numbers finished";
+  } catch (const NumericalBlowUp& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite recorded value"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(runner.finished());
+  for (const Row& row : runner.result().rows) {
+    EXPECT_EQ(first_non_finite(row), nullptr);
+  }
+}
+
+TEST(Row, TheFirstNonFiniteColumnIsNamed) {
+  Row row;
+  EXPECT_EQ(first_non_finite(row), nullptr);
+  row.deviatoric = std::numeric_limits<double>::infinity();
+  EXPECT_STREQ(first_non_finite(row), "q");
+  row.unbalanced_force_ratio = std::nan("");
+  EXPECT_STREQ(first_non_finite(row), "q");
+  row.deviatoric = 0.0;
+  EXPECT_STREQ(first_non_finite(row), "unbalanced_force_ratio");
+  row.stress[4] = -std::numeric_limits<double>::infinity();
+  EXPECT_STREQ(first_non_finite(row), "stress_xz");
 }
 
 TEST(Relax, FrictionlessRelaxationOfAnOverlappedInsertionLeavesNoLargeOverlap) {
