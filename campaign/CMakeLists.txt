@@ -1,5 +1,5 @@
-# Jobs from JSON (no MPI): the parser and the single-job front end.
-add_library(jam_job job/job_json.cpp)
+# Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
+add_library(jam_job job/job_json.cpp plan/content_hash.cpp)
 add_library(jam::job ALIAS jam_job)
 target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)
@@ -10,7 +10,6 @@ target_link_libraries(jamjob PRIVATE jam::job CLI11::CLI11)
 # The campaign engine: plan (expansion, hashes, cost), store (HDF5 through the MPI-IO driver),
 # run (job execution with checkpoints, scheduling, the MPI master and workers).
 add_library(jam_campaign
-  plan/content_hash.cpp
   plan/campaign_plan.cpp
   plan/cost_estimate.cpp
   plan/plan_summary.cpp

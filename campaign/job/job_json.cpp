@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 
 namespace jam::campaign {
@@ -253,6 +254,11 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
   if (kind == "save") {
     core::SaveStage s;
     s.name = f.text("name", s.name);
+    // The name becomes a file name (jamjob's NAME.jamstate) and an HDF5 group name.
+    if (s.name.find_first_of(std::string("/\0", 2)) != std::string::npos || s.name == "." ||
+        s.name == "..") {
+      f.fail(f.at("name"), "a plain name: no '/', no NUL byte, not '.' or '..'");
+    }
     f.finish();
     return s;
   }
@@ -292,25 +298,37 @@ core::Job parse_job(const json& description, const std::string& source) {
   if (!stages.is_array() || stages.empty()) {
     top.fail("stages", "a non-empty array of stages");
   }
+  std::map<std::string, std::size_t> saved;  // save name -> its stage
   for (std::size_t k = 0; k < stages.size(); ++k) {
-    job.stages.push_back(parse_stage(stages[k], "stages[" + std::to_string(k) + "]", source));
+    const std::string at = "stages[" + std::to_string(k) + "]";
+    job.stages.push_back(parse_stage(stages[k], at, source));
+    if (const auto* save = std::get_if<core::SaveStage>(&job.stages.back())) {
+      const auto [first, fresh] = saved.emplace(save->name, k);
+      if (!fresh) {
+        top.fail(at + ".save.name", "a name no other save stage of the job uses (\"" + save->name +
+                                        "\" is saved by stages[" + std::to_string(first->second) +
+                                        "] already)");
+      }
+    }
   }
   top.finish();
   return job;
 }
 
-core::Job read_job_file(const std::string& path) {
+json read_job_description(const std::string& path) {
   std::ifstream in(path);
   if (!in) {
     throw JobSpecError(path + ": cannot open the job file");
   }
-  json description;
   try {
-    description = json::parse(in);
+    return json::parse(in);
   } catch (const json::parse_error& e) {
     throw JobSpecError(path + ": not valid JSON: " + e.what());
   }
-  return parse_job(description, path);
+}
+
+core::Job read_job_file(const std::string& path) {
+  return parse_job(read_job_description(path), path);
 }
 
 }  // namespace jam::campaign

@@ -21,6 +21,9 @@ class JobSpecError : public std::invalid_argument {
 /// out-of-range values throw JobSpecError.
 core::Job parse_job(const nlohmann::json& description, const std::string& source);
 
+/// Reads a job file's JSON; a file that cannot be read or is not JSON is a JobSpecError.
+nlohmann::json read_job_description(const std::string& path);
+
 /// Reads and parses a job file; a file that cannot be read or is not JSON is a JobSpecError too.
 core::Job read_job_file(const std::string& path);
 

@@ -32,6 +32,13 @@ core::State source_specimen(const CampaignPlan& plan, const PlannedJob& job,
                            job.source->specimen + "'");
 }
 
+// The runner's state, marked with its job's hash.
+core::JobState saved(const core::JobRunner& runner, const PlannedJob& job) {
+  core::JobState state = runner.save();
+  state.job_identity = job.hash;
+  return state;
+}
+
 // Job-file I/O: its errors are the run's, not the job's.
 template <class Io>
 auto job_file(const std::string& what, Io&& io) {
@@ -74,7 +81,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       const bool stop = control.stop_requested && control.stop_requested();
       if (stop || seconds_since(last_checkpoint) >= control.checkpoint_seconds) {
         job_file("checkpoint", [&] {
-          core::write_job_state_file(checkpoint.string(), runner->save());
+          core::write_job_state_file(checkpoint.string(), saved(*runner, job));
           return 0;
         });
         last_checkpoint = Clock::now();
@@ -92,7 +99,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       execution.outcome = result.outcomes.back().stage + ": " + result.outcomes.back().outcome;
     }
     job_file("result", [&] {
-      core::write_job_state_file(files.result(job.hash).string(), runner->save());
+      core::write_job_state_file(files.result(job.hash).string(), saved(*runner, job));
       return 0;
     });
     std::filesystem::remove(checkpoint);

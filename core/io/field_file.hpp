@@ -59,6 +59,8 @@ class FieldFileReader {
   void operator()(const std::string& name, std::vector<std::int32_t>& x);
   void operator()(const std::string& name, std::vector<std::uint8_t>& x);
   const std::string& path() const { return path_; }
+  /// True when the file holds a field of this name.
+  bool has(const std::string& name) const { return fields_.contains(name); }
 
  private:
   const FieldArray& take(const std::string& name, FieldArray::Kind kind) const;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "io/state.hpp"
@@ -36,6 +37,9 @@ struct JobState {
   std::optional<State> simulation;  ///< absent before the insertion
   StageProgress progress;
   JobResult result;
+  /// The hash of the job it belongs to, so that it is never taken for another job's (empty:
+  /// not given, or a file written before the field existed).
+  std::string job_identity;
 };
 
 /// Executes a Job. Throws std::invalid_argument for a stage list that cannot run (for example a

@@ -123,6 +123,7 @@ void visit_job_state(JobState& s, Visitor& v) {
 void write_job_state_file(const std::string& path, JobState state) {
   FieldFileWriter writer;
   visit_job_state(state, writer);
+  writer("job/identity", state.job_identity);
   writer.write(path);
 }
 
@@ -130,6 +131,9 @@ JobState read_job_state_file(const std::string& path) {
   FieldFileReader reader(path);
   JobState state;
   visit_job_state(state, reader);
+  if (reader.has("job/identity")) {  // absent from files written before it existed
+    reader("job/identity", state.job_identity);
+  }
   try {
     if (state.simulation) {
       state.simulation->validate();

@@ -3,6 +3,11 @@ add_executable(test_campaign_job ${job_tests})
 target_link_libraries(test_campaign_job PRIVATE jam::job GTest::gtest_main)
 gtest_discover_tests(test_campaign_job DISCOVERY_TIMEOUT 60)
 
+# jamjob refuses bad input before writing anything, and fails a job with non-finite numbers.
+add_test(NAME campaign.jamjob_refuses_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/job/jamjob_test.sh $<TARGET_FILE:jamjob>)
+set_tests_properties(campaign.jamjob_refuses_bad_input PROPERTIES TIMEOUT 120)
+
 foreach(area plan store run)
   file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   add_executable(test_campaign_${area} ${area_tests})

@@ -100,6 +100,16 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
       {[](json& j) { j["colour"] = "blue"; }, "colour"},
       {[](json& j) { j["stages"][3]["isotropic"].erase("target_pressure"); },
        "stages[3].isotropic"},
+      {[](json& j) { j["stages"][5]["save"]["name"] = "../x"; }, "stages[5].save.name"},
+      {[](json& j) { j["stages"][5]["save"]["name"] = "/tmp/x"; }, "stages[5].save.name"},
+      {[](json& j) { j["stages"][5]["save"]["name"] = ".."; }, "stages[5].save.name"},
+      {[](json& j) { j["stages"][5]["save"]["name"] = std::string("a\0summary", 9); },
+       "stages[5].save.name"},
+      {[](json& j) { j["stages"][5]["save"]["name"] = ""; }, "stages[5].save.name"},
+      {[](json& j) {
+         j["stages"].push_back(json{{"save", {{"name", "critical"}}}});
+       },
+       "stages[6].save.name"},
   };
   for (const Case& c : cases) {
     json j = valid_job();

@@ -193,6 +193,17 @@ TEST(CampaignPlan, ErrorsNameFileAndPath) {
   list["sets"][0]["parameters"]["phi_0"] = {{"list", {0.5, 0.55}}};
   EXPECT_NE(error_of(list).find("parameters"), std::string::npos);
 
+  json twin_saves = campaign;
+  twin_saves["sets"][0]["stages"].push_back({{"save", {{"name", "dense"}}}});
+  EXPECT_NE(error_of(twin_saves).find("sets[0] (set compression, job 0): stages[4].save.name"),
+            std::string::npos)
+      << error_of(twin_saves);
+
+  json escaping = campaign;
+  escaping["sets"][0]["stages"][3]["save"]["name"] = "../dense";
+  EXPECT_NE(error_of(escaping).find("stages[3].save.name: expected a plain name"),
+            std::string::npos);
+
   EXPECT_EQ(error_of(campaign), "");
 }
 
