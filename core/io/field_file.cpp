@@ -170,8 +170,9 @@ FieldFileReader::FieldFileReader(std::string path) : path_(std::move(path)) {
     }
     const std::size_t width = width_of(f.kind);
     const std::uint64_t remaining = file_size - static_cast<std::uint64_t>(in.tellg());
-    if (f.rows > remaining || f.cols > remaining ||
-        (f.rows > 0 && f.cols > remaining / f.rows / width)) {
+    const bool empty = f.rows == 0 || f.cols == 0;  // an empty string, at the end of the file too
+    if (!empty &&
+        (f.rows > remaining || f.cols > remaining || f.cols > remaining / f.rows / width)) {
       throw std::runtime_error(path_ + ": state field " + name +
                                " claims more bytes than the file holds (truncated or corrupt)");
     }
