@@ -199,6 +199,27 @@ std::string read_string_dataset(hid_t location, const std::string& path) {
   return value;
 }
 
+void write_text(hid_t group, const std::string& name, const std::string& value) {
+  if (H5Aexists(group, name.c_str()) > 0) {
+    H5Adelete(group, name.c_str());
+  }
+  if (H5Lexists(group, name.c_str(), H5P_DEFAULT) > 0) {
+    H5Ldelete(group, name.c_str(), H5P_DEFAULT);
+  }
+  if (value.size() <= text_attribute_limit) {
+    write_attribute(group, name, value);
+  } else {
+    write_string_dataset(group, name, value);
+  }
+}
+
+std::string read_text(hid_t group, const std::string& name) {
+  if (has_attribute(group, name)) {
+    return read_string_attribute(group, name);
+  }
+  return read_string_dataset(group, name);
+}
+
 Handle write_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t rows,
                      std::uint64_t cols, const void* data) {
   const std::array<hsize_t, 2> dims = {rows, cols};

@@ -66,6 +66,16 @@ double read_double_attribute(hid_t object, const std::string& name);
 std::int64_t read_integer_attribute(hid_t object, const std::string& name);
 bool has_attribute(hid_t object, const std::string& name);
 
+/// Texts longer than this [bytes] are written by write_text as datasets: the attributes of one
+/// object share its header, which holds at most 64 KiB.
+inline constexpr std::size_t text_attribute_limit = 8 * 1024;
+
+/// A text under a group: a string attribute of that name, or a scalar string dataset of that
+/// name when it is longer than text_attribute_limit (written anew if present).
+void write_text(hid_t group, const std::string& name, const std::string& value);
+/// A text written by write_text, whichever form it took.
+std::string read_text(hid_t group, const std::string& name);
+
 /// A scalar fixed-length string dataset.
 void write_string_dataset(hid_t location, const std::string& path, const std::string& value);
 std::string read_string_dataset(hid_t location, const std::string& path);

@@ -85,7 +85,7 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   write_dataset(root, "/jobs/parameters", text.get(), plan.jobs.size(), 0, parameters.data());
   for (const auto& set : plan.sets) {
     const Handle group = open_group(root, "/sets/" + set.name, true);
-    write_attribute(group.get(), "description", set.description);
+    write_text(group.get(), "description", set.description);
     write_attribute(group.get(), "jobs", static_cast<std::int64_t>(set.jobs.size()));
   }
   if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) {
@@ -213,8 +213,8 @@ Handle Store::new_job_group(const PlannedJob& job) {
       file_.get(), job_group_path(job.set, static_cast<std::int64_t>(job.set_index)), true);
   write_attribute(group.get(), "hash", job.hash);
   write_attribute(group.get(), "index", static_cast<std::int64_t>(job.index));
-  write_attribute(group.get(), "parameters", job.parameters.dump());
-  write_attribute(group.get(), "job", job.description.dump());
+  write_text(group.get(), "parameters", job.parameters.dump());
+  write_text(group.get(), "job", job.description.dump());
   return group;
 }
 
@@ -254,7 +254,7 @@ void Store::write_done(const PlannedJob& job, const core::JobResult& result,
   for (const auto& o : result.outcomes) {
     outcomes.push_back({{"stage", o.stage}, {"outcome", o.outcome}, {"steps", o.steps}});
   }
-  write_attribute(group.get(), "outcomes", outcomes.dump());
+  write_text(group.get(), "outcomes", outcomes.dump());
   write_attribute(group.get(), "steps", result.steps);
   write_rows(group.get(), result.rows);
 
@@ -312,7 +312,7 @@ void Store::write_failed(const PlannedJob& job, const JobRecord& record) {
   open();
   Handle group = new_job_group(job);
   write_attribute(group.get(), "status", std::string("failed"));
-  write_attribute(group.get(), "failure", record.failure);
+  write_text(group.get(), "failure", record.failure);
   flush();
   write_entry(job.index,
               {JobStatus::failed, record.rank, record.wall_seconds, record.steps, record.failure});

@@ -102,13 +102,13 @@ std::vector<core::Row> StoreReader::rows(const StoredJob& job) const {
 
 nlohmann::json StoreReader::description(const StoredJob& job) const {
   const Handle g = open_group(file_.get(), group_of(job), false);
-  return nlohmann::json::parse(read_string_attribute(g.get(), "job"));
+  return nlohmann::json::parse(read_text(g.get(), "job"));
 }
 
 std::vector<core::StageOutcome> StoreReader::outcomes(const StoredJob& job) const {
   const Handle g = open_group(file_.get(), group_of(job), false);
   std::vector<core::StageOutcome> out;
-  for (const auto& o : nlohmann::json::parse(read_string_attribute(g.get(), "outcomes"))) {
+  for (const auto& o : nlohmann::json::parse(read_text(g.get(), "outcomes"))) {
     out.push_back({o.at("stage").get<std::string>(), o.at("outcome").get<std::string>(),
                    o.at("steps").get<std::int64_t>()});
   }

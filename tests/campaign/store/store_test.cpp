@@ -196,6 +196,38 @@ TEST_F(StoreTest, InterruptedWriteIsReportedDamagedWithoutOpeningTheFile) {
   EXPECT_NO_THROW(Store(path_, *plan_));
 }
 
+TEST_F(StoreTest, TextsTooLargeForAnAttributeAreStoredAndReadBack) {
+  // A 100 kB set description and a job of 4000 stages: its JSON and its outcomes are each far
+  // beyond the 64 KiB an object header holds.
+  nlohmann::json stages = nlohmann::json::array();
+  stages.push_back({{"insert", {{"solid_fraction", 0.3}, {"side", 4e-4}}}});
+  for (int k = 0; k < 4000; ++k) {
+    stages.push_back({{"set_friction", {{"friction", 0.5}}}});
+  }
+  const nlohmann::json campaign = {{"name", "large"},
+                                   {"sets",
+                                    {{{"name", "long"},
+                                      {"description", std::string(100'000, 'd')},
+                                      {"count", 1},
+                                      {"stages", stages}}}}};
+  const CampaignPlan plan = plan_campaign(campaign, "large.json");
+  core::JobRunner runner(plan.jobs[0].job);
+  runner.run_to_end();
+  ASSERT_EQ(runner.result().outcomes.size(), 4001u);
+  {
+    Store store(path_, plan);
+    store.write_done(plan.jobs[0], runner.result(), {JobStatus::done, 0, 0.1, 0, ""});
+  }
+  const Store again(path_, plan);
+  EXPECT_EQ(again.status(0), JobStatus::done);
+  const StoreReader reader(path_);
+  EXPECT_EQ(reader.description(reader.jobs()[0]), plan.jobs[0].description);
+  EXPECT_EQ(reader.outcomes(reader.jobs()[0]).size(), 4001u);
+  const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
+  const Handle set = open_group(file.get(), "/sets/long", false);
+  EXPECT_EQ(read_text(set.get(), "description"), std::string(100'000, 'd'));
+}
+
 std::string contents(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
