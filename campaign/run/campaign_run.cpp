@@ -109,10 +109,18 @@ class Master {
     }
     const JobRecord record{e.end == ExecutionEnd::done ? JobStatus::done : JobStatus::failed, rank,
                            e.wall_seconds, e.steps, e.failure};
+    std::optional<core::JobState> finished;
+    if (e.end == ExecutionEnd::done) {
+      finished = files_.read_job_state(files_.result(job.hash), job.hash,
+                                       describe(job) + " runs again");
+      if (!finished) {
+        schedule_.requeue(k);
+        return;
+      }
+    }
     write_to_store([&] {
-      if (e.end == ExecutionEnd::done) {
-        const core::JobState finished = core::read_job_state_file(files_.result(job.hash).string());
-        store_.write_done(job, finished.result, record);
+      if (finished) {
+        store_.write_done(job, finished->result, record);
       } else {
         store_.write_failed(job, record);
       }
@@ -198,12 +206,37 @@ class Master {
         continue;
       }
       if (std::filesystem::exists(files_.result(job.hash))) {
-        const core::JobState finished = core::read_job_state_file(files_.result(job.hash).string());
-        store_.write_done(job, finished.result,
-                          {JobStatus::done, -1, 0.0, finished.result.steps, ""});
+        // A damaged result is set aside, and the job runs again.
+        if (const auto finished = files_.read_job_state(files_.result(job.hash), job.hash,
+                                                        describe(job) + " runs again")) {
+          store_.write_done(job, finished->result,
+                            {JobStatus::done, -1, 0.0, finished->result.steps, ""});
+        }
       } else if (std::filesystem::exists(files_.failure(job.hash))) {
         const JobFailure f = files_.read_failure(job.hash);
         store_.write_failed(job, {JobStatus::failed, -1, f.wall_seconds, f.steps, f.reason});
+      }
+    }
+    // A job still to run starts from a finished job's result file: one lost or damaged makes
+    // that job run again first.
+    std::vector<bool> verified(plan_.jobs.size(), false);
+    for (const auto& job : plan_.jobs) {
+      if (store_.status(job.index) != JobStatus::pending || !job.source) {
+        continue;
+      }
+      const PlannedJob& source = plan_.jobs[job.source->job];
+      if (verified[source.index] || store_.status(source.index) != JobStatus::done) {
+        continue;
+      }
+      const std::filesystem::path result = files_.result(source.hash);
+      const std::string again = describe(source) + " runs again for the jobs that start from it";
+      if (!std::filesystem::exists(result)) {
+        std::cerr << "jamcampaign: " << result.string() << " is missing; " << again << std::endl;
+        store_.forget(source);
+      } else if (files_.read_job_state(result, source.hash, again)) {
+        verified[source.index] = true;
+      } else {
+        store_.forget(source);
       }
     }
   }

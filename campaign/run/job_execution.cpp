@@ -63,10 +63,15 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
   std::int64_t steps = 0;
   try {
     std::optional<core::JobRunner> runner;
+    std::optional<core::JobState> resumed;
     if (std::filesystem::exists(checkpoint)) {
-      runner.emplace(job.job, job_file("checkpoint", [&] {
-                       return core::read_job_state_file(checkpoint.string());
-                     }));
+      resumed = job_file("checkpoint", [&] {
+        return files.read_job_state(
+            checkpoint, job.hash, "job " + std::to_string(job.index) + " restarts from its start");
+      });
+    }
+    if (resumed) {
+      runner.emplace(job.job, *resumed);
       execution.resumed = true;
     } else if (job.source) {
       runner.emplace(job.job, job_file("starting specimen",

@@ -4,8 +4,12 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+
+#include "protocol/job_state_file.hpp"
+#include "run/set_aside.hpp"
 
 namespace jam::campaign {
 
@@ -23,6 +27,25 @@ std::filesystem::path JobFiles::result(const std::string& hash) const {
 
 std::filesystem::path JobFiles::failure(const std::string& hash) const {
   return folder_ / (hash + ".failed.json");
+}
+
+std::optional<core::JobState> JobFiles::read_job_state(const std::filesystem::path& file,
+                                                       const std::string& hash,
+                                                       const std::string& consequence) const {
+  std::string reason;
+  try {
+    core::JobState state = core::read_job_state_file(file.string());
+    if (state.job_identity.empty() || state.job_identity == hash) {
+      return state;
+    }
+    reason = file.string() + ": the state of another job (" + state.job_identity + ")";
+  } catch (const std::runtime_error& e) {
+    reason = e.what();
+  }
+  const std::filesystem::path aside = set_aside(file, "damaged");
+  std::cerr << "jamcampaign: " << reason << "; moved to " << aside.string() << "; " << consequence
+            << std::endl;
+  return std::nullopt;
 }
 
 void JobFiles::write_failure(const std::string& hash, const JobFailure& failure) const {

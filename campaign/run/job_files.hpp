@@ -5,7 +5,10 @@
 /// rename), so a kill at any moment leaves either the old file or the new one.
 
 #include <filesystem>
+#include <optional>
 #include <string>
+
+#include "protocol/job_runner.hpp"
 
 namespace jam::campaign {
 
@@ -29,6 +32,14 @@ class JobFiles {
   std::filesystem::path result(const std::string& hash) const;
   /// A failed job's reason (JSON).
   std::filesystem::path failure(const std::string& hash) const;
+
+  /// The job state in file (a checkpoint or a result) when it reads whole and belongs to the job
+  /// of this hash. Otherwise (damaged, cut short, another job's) the file is set aside in the
+  /// folder under a unique name, stderr says so and what follows (consequence), and nothing is
+  /// returned: the job runs again from its start.
+  std::optional<core::JobState> read_job_state(const std::filesystem::path& file,
+                                               const std::string& hash,
+                                               const std::string& consequence) const;
 
   void write_failure(const std::string& hash, const JobFailure& failure) const;
   /// Throws std::runtime_error naming the file when it cannot be read.

@@ -320,4 +320,11 @@ void Store::write_failed(const PlannedJob& job, const JobRecord& record) {
   close();
 }
 
+void Store::forget(const PlannedJob& job) {
+  open();
+  remove_job_data(job);
+  write_entry(job.index, {JobStatus::pending, -1, 0.0, 0, ""});
+  close();
+}
+
 }  // namespace jam::campaign

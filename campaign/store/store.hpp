@@ -45,6 +45,10 @@ class Store {
   /// Marks a job failed with its reason (no numbers of a failed job are written), and flushes.
   void write_failed(const PlannedJob& job, const JobRecord& record);
 
+  /// Makes a job pending again (its group removed), so that it runs again: its result file,
+  /// which later jobs start from, was lost or damaged.
+  void forget(const PlannedJob& job);
+
   const std::string& path() const { return path_; }
 
  private:

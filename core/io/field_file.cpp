@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -16,7 +17,18 @@ namespace jam::core {
 namespace {
 
 constexpr char kMagic[8] = {'J', 'A', 'M', 'S', 'T', 'A', 'T', 'E'};
-constexpr std::uint32_t kVersion = 1;
+// Version 2 ends with the FNV-1a hash of every byte before it; version 1 (no hash) still reads.
+constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersionWithoutChecksum = 1;
+
+// 64-bit FNV-1a: a flipped bit or a cut anywhere changes it.
+std::uint64_t checksum(const char* bytes, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (std::size_t k = 0; k < n; ++k) {
+    h = (h ^ static_cast<unsigned char>(bytes[k])) * 0x100000001b3ull;
+  }
+  return h;
+}
 using Kind = FieldArray::Kind;
 
 template <class T>
@@ -117,7 +129,9 @@ void FieldFileWriter::write(const std::string& path) const {
     put(out, f.cols);
     out.write(f.bytes.data(), static_cast<std::streamsize>(f.bytes.size()));
   }
-  const std::string bytes = out.str();
+  std::string bytes = out.str();
+  const std::uint64_t sum = checksum(bytes.data(), bytes.size());
+  bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   const std::string temporary = path + ".tmp";
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) {
@@ -141,20 +155,41 @@ void FieldFileWriter::write(const std::string& path) const {
 }
 
 FieldFileReader::FieldFileReader(std::string path) : path_(std::move(path)) {
-  std::ifstream in(path_, std::ios::binary);
-  if (!in) {
-    throw std::runtime_error(path_ + ": cannot open state file");
+  std::string bytes;
+  {
+    std::ifstream file(path_, std::ios::binary);
+    if (!file) {
+      throw std::runtime_error(path_ + ": cannot open state file");
+    }
+    bytes.assign(std::istreambuf_iterator<char>(file), {});
   }
-  in.seekg(0, std::ios::end);
-  const auto file_size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0, std::ios::beg);
-  char magic[sizeof kMagic] = {};
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
+  if (bytes.size() < sizeof kMagic || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw std::runtime_error(path_ + ": not a jamcampaign state file");
   }
-  if (get<std::uint32_t>(in, path_) != kVersion) {
+  std::uint32_t version = 0;
+  if (bytes.size() < sizeof kMagic + sizeof version) {
+    throw std::runtime_error(path_ + ": truncated state file");
+  }
+  std::memcpy(&version, bytes.data() + sizeof kMagic, sizeof version);
+  if (version != kVersion && version != kVersionWithoutChecksum) {
     throw std::runtime_error(path_ + ": unsupported state file version");
   }
+  if (version == kVersion) {
+    std::uint64_t stored = 0;
+    if (bytes.size() < sizeof kMagic + sizeof version + sizeof stored) {
+      throw std::runtime_error(path_ + ": truncated state file");
+    }
+    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+    bytes.resize(bytes.size() - sizeof stored);
+    if (checksum(bytes.data(), bytes.size()) != stored) {
+      throw std::runtime_error(path_ +
+                               ": damaged state file (its checksum does not match: a flipped "
+                               "bit, or the file was cut short)");
+    }
+  }
+  const auto file_size = static_cast<std::uint64_t>(bytes.size());
+  std::istringstream in(std::move(bytes));
+  in.seekg(sizeof kMagic + sizeof version);
   const auto count = get<std::uint32_t>(in, path_);
   for (std::uint32_t k = 0; k < count; ++k) {
     std::string name(get<std::uint16_t>(in, path_), '\0');

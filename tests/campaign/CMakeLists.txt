@@ -45,3 +45,9 @@ add_test(NAME campaign.lock_holds_for_every_spelling
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/lock_test.sh $<TARGET_FILE:jamcampaign>
                  ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
 set_tests_properties(campaign.lock_holds_for_every_spelling PROPERTIES TIMEOUT 120 LABELS mpi)
+
+# Damaged checkpoints and results are set aside and their jobs run again: the same numbers.
+add_test(NAME campaign.damaged_job_files_heal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/heal_test.sh $<TARGET_FILE:jamcampaign>
+                 $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.damaged_job_files_heal PROPERTIES TIMEOUT 180 LABELS mpi)

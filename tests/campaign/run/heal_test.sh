@@ -1,0 +1,59 @@
+#!/bin/bash
+# Damaged job files heal, to the same numbers as an uninterrupted run:
+#  1. a checkpoint (.jobstate) with a flipped byte, or cut short, is set aside and its job runs
+#     from its start;
+#  2. a finished job's .result that later jobs start from, damaged, is set aside and that job
+#     runs again before them.
+# Usage: heal_test.sh JAMCAMPAIGN STORE_DIGEST CAMPAIGN.json
+set -u
+jamcampaign=$(realpath "$1") digest=$(realpath "$2") campaign=$(realpath "$3")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+flip_byte() {  # flip one bit of the byte in the middle of a file
+  local size offset byte
+  size=$(stat -c %s "$1"); offset=$((size / 2))
+  byte=$(od -An -tu1 -j "$offset" -N1 "$1" | tr -d ' ')
+  printf "$(printf '\\%03o' $((byte ^ 4)))" | dd of="$1" bs=1 seek="$offset" conv=notrunc status=none
+}
+
+"$jamcampaign" "$campaign" --store reference.h5 > reference.log 2>&1 || fail "reference run: $(tail -3 reference.log)"
+"$digest" reference.h5 > reference.digest || fail "digest of the reference"
+
+# interrupt STORE UNTIL: runs the campaign until UNTIL (a shell test) holds, then SIGUSR1.
+interrupt() {
+  "$jamcampaign" "$campaign" --store "$1" --checkpoint-seconds 0.05 > "$1.log" 2>&1 &
+  local run=$!
+  for wait in $(seq 1 400); do
+    eval "$2" && break
+    sleep 0.02
+  done
+  kill -USR1 "$run"
+  wait "$run"; local status=$?
+  [ "$status" -eq 3 ] || fail "$1: SIGUSR1 gave status $status, not 3 (the run ended first?): $(tail -3 "$1.log")"
+}
+
+for damage in flip cut; do
+  interrupt "$damage.h5" "compgen -G '$damage.h5.jobs/*.jobstate' > /dev/null"
+  checkpoint=$(ls "$damage.h5.jobs/"*.jobstate | head -1)
+  [ -f "$checkpoint" ] || fail "no checkpoint to damage"
+  if [ "$damage" = flip ]; then flip_byte "$checkpoint"; else truncate -s 100 "$checkpoint"; fi
+  "$jamcampaign" "$campaign" --store "$damage.h5" > "$damage-again.log" 2>&1 || fail "$damage: the rerun failed: $(tail -3 "$damage-again.log")"
+  grep -q "restarts from its start" "$damage-again.log" || fail "$damage: no word of the damaged checkpoint: $(head -5 "$damage-again.log")"
+  "$digest" "$damage.h5" | diff reference.digest - || fail "$damage: the healed store differs"
+  echo "ok: a checkpoint damaged ($damage) is set aside and its job restarted, same numbers"
+done
+
+# Both dense specimens finished (their results are what the shear job starts from), the shear
+# not yet: damage their results.
+interrupt result.h5 "[ \$(grep -c '^\[done\] job [23] (dense' result.h5.log) -eq 2 ]"
+grep -q "^\[done\] job 4 " result.h5.log && fail "the shear job finished before the interruption"
+for result in result.h5.jobs/*.result; do
+  flip_byte "$result"
+done
+"$jamcampaign" "$campaign" --store result.h5 > result-again.log 2>&1 || fail "result: the rerun failed: $(tail -3 result-again.log)"
+grep -q "runs again for the jobs that start from it" result-again.log || fail "no word of the damaged result: $(head -5 result-again.log)"
+"$digest" result.h5 | diff reference.digest - || fail "a rerun after a damaged result differs"
+echo "ok: a damaged result is set aside and its job runs again before the jobs that start from it"
