@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "plan/campaign_plan.hpp"
@@ -34,11 +35,20 @@ int main(int argc, char** argv) {
   app.add_option("--store", options.store_path,
                  "store file (default: <campaign name>.h5 in the current folder)");
   app.add_flag("--dry-run", dry_run, "list the expanded jobs and the cost estimate; run nothing");
+  // A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
+  const CLI::Validator finite_positive(
+      [](const std::string& text) {
+        double x = 0.0;
+        return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x > 0.0
+                   ? std::string()
+                   : "expected a finite number > 0, not " + text;
+      },
+      "POSITIVE");
   app.add_option("--checkpoint-seconds", options.checkpoint_seconds,
                  "wall time between a running job's checkpoints [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   app.add_option("--status-seconds", options.status_seconds, "wall time between status lines [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

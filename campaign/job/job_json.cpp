@@ -1,7 +1,8 @@
 #include "job/job_json.hpp"
 
+#include "job/json_file.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -223,7 +224,13 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         "maximum_solid_fraction", s.maximum_solid_fraction,
         [&](double x) { return x > s.minimum_solid_fraction && x < 0.74; },
         "a solid fraction in (minimum_solid_fraction, 0.74)");
+    if (s.minimum_solid_fraction >= s.maximum_solid_fraction) {
+      f.fail(f.at("minimum_solid_fraction"),
+             "a solid fraction below maximum_solid_fraction (" +
+                 std::to_string(s.maximum_solid_fraction) + ")");
+    }
     s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+    s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
     if (f.has("relax_after")) {
       s.relax_after = true;
       s.relax = parse_relax(f.object("relax_after"), false);
@@ -243,6 +250,10 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         "maximum_axial_strain", s.maximum_axial_strain,
         [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
         "a strain > 0, not below minimum_axial_strain");
+    if (s.minimum_axial_strain > s.maximum_axial_strain) {
+      f.fail(f.at("minimum_axial_strain"), "a strain not above maximum_axial_strain (" +
+                                               std::to_string(s.maximum_axial_strain) + ")");
+    }
     s.window = f.number("window", s.window, positive, "a positive strain window");
     s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
     s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
@@ -316,14 +327,10 @@ core::Job parse_job(const json& description, const std::string& source) {
 }
 
 json read_job_description(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw JobSpecError(path + ": cannot open the job file");
-  }
   try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw JobSpecError(path + ": not valid JSON: " + e.what());
+    return read_json_file(path);
+  } catch (const std::invalid_argument& e) {
+    throw JobSpecError(e.what());
   }
 }
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -12,6 +11,7 @@
 #include <set>
 
 #include "job/job_json.hpp"
+#include "job/json_file.hpp"
 #include "plan/content_hash.hpp"
 #include "plan/cost_estimate.hpp"
 
@@ -487,15 +487,11 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
 }
 
 CampaignPlan read_campaign_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw CampaignSpecError(path + ": cannot open the campaign file");
-  }
   json campaign;
   try {
-    campaign = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw CampaignSpecError(path + ": not valid JSON: " + e.what());
+    campaign = read_json_file(path);
+  } catch (const std::invalid_argument& e) {
+    throw CampaignSpecError(e.what());
   }
   return plan_campaign(campaign, path);
 }

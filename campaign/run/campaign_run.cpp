@@ -111,8 +111,8 @@ class Master {
                            e.wall_seconds, e.steps, e.failure};
     std::optional<core::JobState> finished;
     if (e.end == ExecutionEnd::done) {
-      finished = files_.read_job_state(files_.result(job.hash), job.hash,
-                                       describe(job) + " runs again");
+      finished =
+          files_.read_job_state(files_.result(job.hash), job.hash, describe(job) + " runs again");
       if (!finished) {
         schedule_.requeue(k);
         return;
@@ -192,6 +192,8 @@ class Master {
   std::vector<JobStatus> import_job_files() {
     try {
       import_once();
+    } catch (const StoreUnwritable&) {
+      throw;
     } catch (const StoreError& e) {
       set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
@@ -247,6 +249,8 @@ class Master {
   void write_to_store(Write&& write) {
     try {
       write();
+    } catch (const StoreUnwritable&) {
+      throw;
     } catch (const StoreError& e) {
       set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
@@ -465,9 +469,10 @@ int run_campaign(const CampaignPlan& plan, const RunOptions& options, MPI_Comm c
       inspect_store(options.store_path, plan);
       status = ranks == 1 ? run_alone(plan, options) : run_master(plan, options, comm, ranks);
     } catch (const StoreError& e) {
-      // Refused before any job was handed out (not this campaign's store, or one in use):
-      // the workers are idle and exit cleanly.
-      if (!dynamic_cast<const StoreMismatch*>(&e) && !dynamic_cast<const StoreBusy*>(&e)) {
+      // Refused before any job was handed out (not this campaign's store, one in use, or a
+      // folder this process may not write): the workers are idle and exit cleanly.
+      if (!dynamic_cast<const StoreMismatch*>(&e) && !dynamic_cast<const StoreBusy*>(&e) &&
+          !dynamic_cast<const StoreUnwritable*>(&e)) {
         throw;
       }
       std::cerr << "jamcampaign: " << e.what() << std::endl;

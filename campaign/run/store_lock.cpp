@@ -4,13 +4,16 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
+
 namespace jam::campaign {
 
 StoreLock::StoreLock(const std::string& store_path) {
   const std::string path = store_path + ".lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
   if (fd_ < 0) {
-    throw StoreError(path + ": cannot create the store's lock file");
+    throw StoreUnwritable(path + ": cannot create the store's lock file: " + std::strerror(errno));
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(fd_);

@@ -19,6 +19,13 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file beside the store (its lock, its write marker) that the system does not let this process
+/// write; the message gives the system's reason. Not damage: nothing is set aside.
+class StoreUnwritable : public StoreError {
+ public:
+  using StoreError::StoreError;
+};
+
 /// One HDF5 identifier, closed with the function that matches its kind.
 class Handle {
  public:

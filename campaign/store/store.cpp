@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 
@@ -164,8 +165,10 @@ void Store::open() {
   const bool written = fd >= 0 &&
                        ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) &&
                        ::fsync(fd) == 0;
+  const int error = errno;
   if ((fd >= 0 && ::close(fd) != 0) || !written) {
-    throw StoreError(marker + ": cannot write the write marker");
+    throw StoreUnwritable(marker +
+                          ": cannot write the store's write marker: " + std::strerror(error));
   }
   const hid_t opened = H5Fopen(path_.c_str(), H5F_ACC_RDWR, file_access().get());
   if (opened < 0) {

@@ -426,6 +426,9 @@ bool JobRunner::run_isotropic(const IsotropicStage& stage, std::int64_t& budget)
         o.solid_fraction >= stage.maximum_solid_fraction) {
       return "solid_fraction_limit";
     }
+    if (progress_.steps_in_stage >= stage.max_steps) {
+      return "step_limit";
+    }
     return "";
   };
   if (!progress_.started) {

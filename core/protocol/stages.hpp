@@ -71,8 +71,11 @@ struct IsotropicStage {
   double minimum_solid_fraction = 0.3;
   double maximum_solid_fraction = 0.72;
   std::int64_t check_interval = 100;  ///< steps between target checks
-  bool relax_after = false;           ///< then relax at constant volume and the current friction
-  RelaxStage relax;                   ///< how, when relax_after
+  /// The loading also ends (outcome "step_limit") after this many steps: a strain rate too slow
+  /// to reach any target within a run ends instead of running for ever.
+  std::int64_t max_steps = 1'000'000'000;
+  bool relax_after = false;  ///< then relax at constant volume and the current friction
+  RelaxStage relax;          ///< how, when relax_after
 };
 
 /// Isochoric shear with intermediate principal strain-rate ratio b (SPEC §2).

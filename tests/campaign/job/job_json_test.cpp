@@ -100,6 +100,15 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
       {[](json& j) { j["colour"] = "blue"; }, "colour"},
       {[](json& j) { j["stages"][3]["isotropic"].erase("target_pressure"); },
        "stages[3].isotropic"},
+      {[](json& j) { j["stages"][3]["isotropic"]["minimum_solid_fraction"] = 0.73; },
+       "stages[3].isotropic.minimum_solid_fraction"},
+      {[](json& j) { j["stages"][3]["isotropic"]["max_steps"] = 0; },
+       "stages[3].isotropic.max_steps"},
+      {[](json& j) {
+         j["stages"][4]["shear"].erase("maximum_axial_strain");
+         j["stages"][4]["shear"]["minimum_axial_strain"] = 0.7;
+       },
+       "stages[4].shear.minimum_axial_strain"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "../x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "/tmp/x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = ".."; }, "stages[5].save.name"},
@@ -130,4 +139,18 @@ TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
   }
   EXPECT_THROW(jam::campaign::read_job_file("/nonexistent/job.json"), JobSpecError);
+}
+
+TEST(JobJson, ANumberTooLargeForADoubleIsNamedWithTheFileAndItsPlace) {
+  const auto path = std::filesystem::temp_directory_path() / "job_json_test_overflow.json";
+  std::ofstream(path) << "{\n  \"material\": {\"young_modulus\": 1e999},\n  \"stages\": []\n}\n";
+  try {
+    jam::campaign::read_job_file(path.string());
+    FAIL() << "1e999 was read";
+  } catch (const JobSpecError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path.string() + ": line 2, column 33: the number 1e999"), std::string::npos)
+        << what;
+  }
+  std::filesystem::remove(path);
 }

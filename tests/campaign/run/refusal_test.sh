@@ -2,6 +2,8 @@
 # --store pointed at anything that is not a store of this campaign is refused with status 2 and
 # left exactly as it was, with nothing written beside it: a text file, the campaign file itself,
 # a folder, a device, a FIFO (which must not hang), a plain HDF5 file; with 1 rank and 2.
+# Options that are not finite numbers > 0 are refused (status 2); a folder the process may not
+# write stops the run (status 4) with the system's reason; 1e999 is named with its place.
 # Usage: refusal_test.sh JAMCAMPAIGN CAMPAIGN.json
 set -u
 jamcampaign=$(realpath "$1") campaign=$(realpath "$2")
@@ -50,4 +52,22 @@ refuse 1 /dev/null
 [ -p fifo ] || fail "the FIFO is gone"
 [ "$(cat folder/inside.txt)" = "kept" ] || fail "the folder's contents changed"
 [ "$(ls folder)" = "inside.txt" ] || fail "something was written into the folder"
+# Numeric options that are not finite numbers > 0 are refused (NaN used to disable checkpoints).
+for option in "--checkpoint-seconds nan" "--checkpoint-seconds inf" "--checkpoint-seconds -1" \
+              "--status-seconds nan" "--checkpoint-seconds 0"; do
+  timeout 60 "$jamcampaign" tiny.json --store options.h5 $option > option.log 2>&1; status=$?
+  [ "$status" -eq 2 ] || fail "$option gave status $status, not 2: $(tail -3 option.log)"
+  [ -e options.h5 ] && fail "$option wrote a store"
+done
+# A folder the process may not write: status 4 with the system's reason.
+timeout 60 "$jamcampaign" tiny.json --store /sys/store.h5 > unwritable.log 2>&1; status=$?
+[ "$status" -eq 4 ] || fail "an unwritable folder gave status $status, not 4: $(tail -3 unwritable.log)"
+grep -q "Permission denied\|Read-only file system" unwritable.log || fail "no system reason: $(cat unwritable.log)"
+grep -q "run the same command" unwritable.log && fail "an unwritable folder says to run the same command"
+# A number no double holds is named with the file and its place.
+sed 's/"seed": 7/"seed": 1e999/' tiny.json > overflow.json
+timeout 60 "$jamcampaign" overflow.json > overflow.log 2>&1; status=$?
+[ "$status" -eq 2 ] || fail "1e999 gave status $status, not 2"
+grep -q "overflow.json: line [0-9]*, column [0-9]*: the number 1e999" overflow.log || fail "1e999 without its place: $(cat overflow.log)"
+echo "ok: options that are not finite numbers > 0 refused; an unwritable folder named with its reason; 1e999 placed"
 echo "ok: a text file, the campaign file, a folder, a FIFO, /dev/null and a fake HDF5 file refused, untouched"

@@ -261,6 +261,21 @@ TEST(Isotropic, AnExpandedGasStopsAtTheSolidFractionBound) {
   EXPECT_GT(end, expand.minimum_solid_fraction * (1.0 - 1e-3));
 }
 
+TEST(Isotropic, AStrainRateTooSlowForAnyTargetEndsAtItsStepCap) {
+  Job job;
+  IsotropicStage crawl;
+  crawl.strain_rate = 1e-12;
+  crawl.target_pressure = 1e-3;
+  crawl.max_steps = 3000;
+  job.stages = {InsertStage{0.5, kSide, 4}, quick_relax(0.0, 20000), crawl};
+  JobRunner runner(job);
+  runner.run_to_end();
+  ASSERT_EQ(runner.result().outcomes.size(), 3u);
+  EXPECT_EQ(runner.result().outcomes.back().outcome, "step_limit");
+  EXPECT_EQ(runner.result().outcomes.back().steps, 3000);
+  EXPECT_GT(IsotropicStage{}.max_steps, 100'000'000);  // the default is generous
+}
+
 TEST(Shear, KeepsTheVolumeAndTheBPathExactly) {
   const JobResult& r = prepared();
   Job job;
