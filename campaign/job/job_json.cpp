@@ -225,9 +225,8 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         [&](double x) { return x > s.minimum_solid_fraction && x < 0.74; },
         "a solid fraction in (minimum_solid_fraction, 0.74)");
     if (s.minimum_solid_fraction >= s.maximum_solid_fraction) {
-      f.fail(f.at("minimum_solid_fraction"),
-             "a solid fraction below maximum_solid_fraction (" +
-                 std::to_string(s.maximum_solid_fraction) + ")");
+      f.fail(f.at("minimum_solid_fraction"), "a solid fraction below maximum_solid_fraction (" +
+                                                 std::to_string(s.maximum_solid_fraction) + ")");
     }
     s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
     s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
@@ -303,6 +302,8 @@ core::Job parse_job(const json& description, const std::string& source) {
                                                    non_negative, "a strain interval >= 0");
   job.recording.time_interval = recording.number("time_interval", job.recording.time_interval,
                                                  non_negative, "a time interval >= 0 [s]");
+  job.recording.max_rows =
+      recording.integer("max_rows", job.recording.max_rows, 1, "an integer >= 1 [rows per job]");
   recording.finish();
 
   const json& stages = top.required("stages", "a non-empty array of stages");

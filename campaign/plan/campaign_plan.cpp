@@ -262,6 +262,14 @@ std::set<std::string> saved_specimens(const json& stages) {
   return names;
 }
 
+// Bytes one planned job of a set takes in memory: its JSON description (as a parsed tree,
+// about eight times its text), its parsed stages, hash and parameters.
+double planned_job_bytes(const SetSpec& s, const json& defaults) {
+  return 8.0 * static_cast<double>(s.stages.dump().size() + s.overrides.dump().size() +
+                                   defaults.dump().size()) +
+         4096.0;
+}
+
 double physical_memory_bytes() {
   return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
@@ -387,15 +395,23 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
   // Number the jobs in the file's order, then build them in dependency order.
   std::vector<std::size_t> first(sets.size(), 0);
   std::size_t total = 0;
+  double plan_bytes = 0.0;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     first[k] = total;
     total += counts[k];
+    plan_bytes += static_cast<double>(counts[k]) * planned_job_bytes(sets[k], defaults);
+  }
+  const double memory = physical_memory_bytes();
+  if (check_memory && plan_bytes > 0.5 * memory) {
+    check.fail("sets", "a plan that fits in memory (" + std::to_string(total) +
+                           " jobs need about " + std::to_string(plan_bytes / 1e9) +
+                           " GB to plan; this machine has " + std::to_string(memory / 1e9) +
+                           " GB, and half of it is the limit)");
   }
   plan.jobs.resize(total);
   plan.sets.resize(sets.size());
   std::vector<double> final_phi(total, 0.0);
   std::map<std::string, std::size_t> job_by_hash;
-  const double memory = physical_memory_bytes();
   for (const std::size_t k : order) {
     const SetSpec& s = sets[k];
     plan.sets[k].name = s.name;

@@ -21,6 +21,9 @@ namespace jam::core {
 struct Recording {
   double strain_interval = 1e-3;  ///< [-]
   double time_interval = 0.0;     ///< [s]
+  /// A job that would record more rows than this fails (about 170 bytes a row in memory): rows
+  /// are kept whole until the job ends, and a tiny interval must not exhaust the memory.
+  std::int64_t max_rows = 1'000'000;
 };
 
 /// Everything that defines a job.

@@ -197,6 +197,13 @@ void JobRunner::record(const Observation& o, bool force) {
                               std::to_string(progress_.stage),
                           o.step);
   }
+  if (static_cast<std::int64_t>(result_.rows.size()) >= rec.max_rows) {
+    throw std::runtime_error("more than recording.max_rows = " + std::to_string(rec.max_rows) +
+                             " rows at step " + std::to_string(o.step) + " (stage " +
+                             std::to_string(progress_.stage) +
+                             "): record less often (a larger recording.strain_interval or "
+                             "time_interval)");
+  }
   result_.rows.push_back(row);
   progress_.last_row_strain = o.strain;
   progress_.last_row_time = o.time;

@@ -109,6 +109,7 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
          j["stages"][4]["shear"]["minimum_axial_strain"] = 0.7;
        },
        "stages[4].shear.minimum_axial_strain"},
+      {[](json& j) { j["recording"]["max_rows"] = 0; }, "recording.max_rows"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "../x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "/tmp/x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = ".."; }, "stages[5].save.name"},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace jam::campaign {
 namespace {
@@ -205,6 +206,24 @@ TEST(CampaignPlan, ErrorsNameFileAndPath) {
             std::string::npos);
 
   EXPECT_EQ(error_of(campaign), "");
+}
+
+TEST(CampaignPlan, APlanThatCannotFitInMemoryIsRefusedWithTheNumbers) {
+  // 1000 sets of a million jobs: a billion jobs, terabytes to plan.
+  json sets = json::array();
+  for (int k = 0; k < 1000; ++k) {
+    json set = compression_set();
+    char name[16];
+    std::snprintf(name, sizeof name, "s%d", k);
+    set["name"] = name;
+    set["count"] = 1'000'000;
+    sets.push_back(set);
+  }
+  const std::string message = error_of(campaign_with(sets));
+  EXPECT_NE(message.find("c.json: sets: expected a plan that fits in memory (1000000000 jobs need "
+                         "about"),
+            std::string::npos)
+      << message;
 }
 
 TEST(CampaignPlan, UnreadableFileIsAnError) {

@@ -144,6 +144,23 @@ TEST(JobRunner, ANonFiniteRecordedValueFailsTheJobAndIsNeverRecorded) {
   }
 }
 
+TEST(JobRunner, AJobRecordingMoreRowsThanItsLimitFailsWithTheNumbers) {
+  Job job;
+  job.recording.time_interval = 1e-12;  // a row at every check
+  job.recording.max_rows = 20;
+  job.stages = {InsertStage{0.5, kSide, 5}, quick_relax(0.0, 20000)};
+  JobRunner runner(job);
+  try {
+    runner.run_to_end();
+    FAIL() << "the row limit was not enforced";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than recording.max_rows = 20 rows"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(runner.result().rows.size(), 20u);
+}
+
 TEST(Row, TheFirstNonFiniteColumnIsNamed) {
   Row row;
   EXPECT_EQ(first_non_finite(row), nullptr);
