@@ -1,5 +1,6 @@
 #include "store/hdf5_handle.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace jam::campaign {
@@ -232,6 +233,34 @@ Handle write_dataset(hid_t location, const std::string& path, hid_t type, std::u
       H5Dclose, "cannot create dataset " + path);
   if (rows * std::max<std::uint64_t>(cols, 1) > 0 &&
       H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    throw StoreError("cannot write dataset " + path);
+  }
+  return dataset;
+}
+
+Handle write_checked_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t n,
+                             const void* data) {
+  const std::array<hsize_t, 1> dims = {n}, chunk = {std::max<hsize_t>(n, 1)};
+  const Handle space(H5Screate_simple(1, dims.data(), nullptr), H5Sclose, "dataspace of " + path);
+  Handle links(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link property list");
+  H5Pset_create_intermediate_group(links.get(), 1);
+  const Handle create(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "dataset creation property list");
+  if (H5Pset_chunk(create.get(), 1, chunk.data()) < 0 || H5Pset_fletcher32(create.get()) < 0) {
+    throw StoreError("cannot set the checksum of dataset " + path);
+  }
+  Handle dataset(
+      H5Dcreate2(location, path.c_str(), type, space.get(), links.get(), create.get(), H5P_DEFAULT),
+      H5Dclose, "cannot create dataset " + path);
+  // Parallel HDF5 writes filtered datasets collectively only (trivially so on MPI_COMM_SELF).
+  const Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, "transfer property list");
+#ifdef H5_HAVE_PARALLEL
+  const Handle file(H5Iget_file_id(location), H5Fclose, "file of " + path);
+  const Handle access(H5Fget_access_plist(file.get()), H5Pclose, "file access of " + path);
+  if (H5Pget_driver(access.get()) == H5FD_MPIO) {
+    H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE);
+  }
+#endif
+  if (n > 0 && H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, transfer.get(), data) < 0) {
     throw StoreError("cannot write dataset " + path);
   }
   return dataset;

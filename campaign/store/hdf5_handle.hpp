@@ -90,6 +90,10 @@ std::string read_string_dataset(hid_t location, const std::string& path);
 /// A dataset of rows × cols elements of memory type type (rank 1 when cols is 0), written whole.
 Handle write_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t rows,
                      std::uint64_t cols, const void* data);
+/// A rank-1 dataset of n elements of memory type type, written whole, in one chunk with a
+/// Fletcher-32 checksum: a flipped bit in it is an error when it is read (StoreError).
+Handle write_checked_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t n,
+                             const void* data);
 /// The shape of a dataset: {rows, cols}, cols 0 for rank 1, both 0 for a scalar.
 std::pair<std::uint64_t, std::uint64_t> dataset_shape(hid_t location, const std::string& path);
 /// Reads a whole dataset into data, converting to memory type type.

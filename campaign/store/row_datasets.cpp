@@ -66,14 +66,14 @@ void write_rows(hid_t group, const std::vector<core::Row>& rows) {
     integers[k] = rows[k].step;
   }
   Handle step =
-      write_dataset(columns.get(), "step", H5T_NATIVE_INT64, rows.size(), 0, integers.data());
+      write_checked_dataset(columns.get(), "step", H5T_NATIVE_INT64, rows.size(), integers.data());
   write_attribute(step.get(), "unit", std::string("1"));
   write_attribute(step.get(), "meaning", std::string("time step index"));
   for (std::size_t k = 0; k < rows.size(); ++k) {
     integers[k] = rows[k].stage;
   }
   Handle stage =
-      write_dataset(columns.get(), "stage", H5T_NATIVE_INT64, rows.size(), 0, integers.data());
+      write_checked_dataset(columns.get(), "stage", H5T_NATIVE_INT64, rows.size(), integers.data());
   write_attribute(stage.get(), "unit", std::string("1"));
   write_attribute(stage.get(), "meaning", std::string("index of the stage that recorded the row"));
   std::vector<double> values(rows.size());
@@ -83,7 +83,7 @@ void write_rows(hid_t group, const std::vector<core::Row>& rows) {
       values[k] = c.field(row);
     }
     Handle dataset =
-        write_dataset(columns.get(), c.name, H5T_NATIVE_DOUBLE, rows.size(), 0, values.data());
+        write_checked_dataset(columns.get(), c.name, H5T_NATIVE_DOUBLE, rows.size(), values.data());
     write_attribute(dataset.get(), "unit", std::string(c.unit));
     write_attribute(dataset.get(), "meaning", std::string(c.meaning));
   }

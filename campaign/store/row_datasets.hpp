@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// A job's recorded rows as one dataset per column under a group `rows/`, each with its unit and
-/// meaning as attributes (h5py: f["sets/dense/00003/rows/p"][:]).
+/// meaning as attributes (h5py: f["sets/dense/00003/rows/p"][:]). Each column is one chunk with
+/// a Fletcher-32 checksum, which HDF5 checks on every read: a flipped bit is an error, not a
+/// number.
 
 #include <vector>
 

@@ -228,6 +228,33 @@ TEST_F(StoreTest, TextsTooLargeForAnAttributeAreStoredAndReadBack) {
   EXPECT_EQ(read_text(set.get(), "description"), std::string(100'000, 'd'));
 }
 
+TEST_F(StoreTest, AFlippedBitInARowDatasetIsAnErrorOnRead) {
+  {
+    Store store(path_, *plan_);
+    store.write_done(plan_->jobs[2], *result_, {JobStatus::done, 0, 0.5, result_->steps, ""});
+  }
+  haddr_t address = HADDR_UNDEF;
+  {
+    const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
+    const Handle p(H5Dopen2(file.get(), "/sets/dense/00000/rows/p", H5P_DEFAULT), H5Dclose, "p");
+    const Handle space(H5Dget_space(p.get()), H5Sclose, "space");
+    hsize_t offset[1] = {0}, size = 0;
+    unsigned filters = 0;
+    ASSERT_GE(H5Dget_chunk_info(p.get(), space.get(), 0, offset, &filters, &address, &size), 0);
+    ASSERT_GT(size, 16u);
+  }
+  {
+    std::fstream file(path_, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekg(static_cast<std::streamoff>(address + 10));
+    char byte = 0;
+    file.get(byte);
+    file.seekp(static_cast<std::streamoff>(address + 10));
+    file.put(static_cast<char>(byte ^ 0x01));
+  }
+  const StoreReader reader(path_);
+  EXPECT_THROW(reader.rows(reader.jobs()[2]), StoreError);
+}
+
 std::string contents(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
