@@ -2,6 +2,7 @@
 // reported with the file and its JSON path.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -143,7 +144,8 @@ TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {
 }
 
 TEST(JobJson, ANumberTooLargeForADoubleIsNamedWithTheFileAndItsPlace) {
-  const auto path = std::filesystem::temp_directory_path() / "job_json_test_overflow.json";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("job_json_test_overflow_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << "{\n  \"material\": {\"young_modulus\": 1e999},\n  \"stages\": []\n}\n";
   try {
     jam::campaign::read_job_file(path.string());

@@ -1,6 +1,7 @@
 #include "run/set_aside.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <set>
@@ -11,7 +12,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(SetAside, TwoInOneSecondKeepBothAndReplaceNothing) {
-  const fs::path folder = fs::temp_directory_path() / "set_aside_test";
+  const fs::path folder =
+      fs::temp_directory_path() / ("set_aside_test_" + std::to_string(::getpid()));
   fs::remove_all(folder);
   fs::create_directories(folder);
   const fs::path file = folder / "store.h5";

@@ -1,6 +1,7 @@
 // Stages and the job runner on small specimens (a few hundred grains, seconds).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -350,8 +351,9 @@ TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit)
   JobRunner straight(job);
   straight.run_to_end();
 
-  const std::string path =
-      (std::filesystem::path(testing::TempDir()) / "job_resume.jamstate").string();
+  const std::string path = (std::filesystem::path(testing::TempDir()) /
+                            ("job_resume_" + std::to_string(::getpid()) + ".jamstate"))
+                               .string();
   JobState state = JobRunner(job).save();
   int stops = 0;
   std::set<std::int64_t> stages_stopped_in;
