@@ -482,6 +482,14 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
                        " GB; this machine has " + std::to_string(memory / 1e9) + " GB)");
       }
       job.estimated_steps = estimated_steps(job.job, start_phi);
+      const double rows = estimated_rows(job.job, start_phi);
+      if (rows > static_cast<double>(job.job.recording.max_rows)) {
+        check.fail(s.path + ".recording", "a recording of at most recording.max_rows = " +
+                                              std::to_string(job.job.recording.max_rows) +
+                                              " rows per job (job " + std::to_string(j) +
+                                              " would record about " + std::to_string(rows) +
+                                              "; a larger strain_interval or time_interval)");
+      }
       final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
       job.hash = content_hash(json{{"job", description}, {"start", start}}.dump());
       const auto [it, fresh] = job_by_hash.emplace(job.hash, job.index);

@@ -30,26 +30,38 @@ std::pair<double, double> isotropic_path(const core::IsotropicStage& s, double p
   return {strain, end_phi};
 }
 
+// One stage's expected length: its steps, the strain along its most loaded axis, and its
+// check interval [steps] (0 for a stage without steps).
+struct StageLength {
+  double steps = 0.0, strain = 0.0;
+  std::int64_t check_interval = 0;
+};
+
 template <class Visit>
 void walk(const core::Job& job, double phi, const CostModel& model, Visit&& visit) {
   const double dt = planned_time_step(job);
   for (const auto& stage : job.stages) {
-    double steps = 0.0;
+    StageLength length;
     if (const auto* insert = std::get_if<core::InsertStage>(&stage)) {
       phi = insert->solid_fraction;
     } else if (const auto* relax = std::get_if<core::RelaxStage>(&stage)) {
-      steps = std::min(static_cast<double>(relax->max_steps), model.relax_steps);
+      length.steps = std::min(static_cast<double>(relax->max_steps), model.relax_steps);
+      length.check_interval = relax->check_interval;
     } else if (const auto* iso = std::get_if<core::IsotropicStage>(&stage)) {
       const auto [strain, end_phi] = isotropic_path(*iso, phi, model);
-      steps = strain / (3.0 * std::abs(iso->strain_rate)) / dt;
+      length.steps = strain / (3.0 * std::abs(iso->strain_rate)) / dt;
+      length.strain = strain / 3.0;
+      length.check_interval = std::min(iso->check_interval, iso->relax.check_interval);
       phi = end_phi;
       if (iso->relax_after) {
-        steps += std::min(static_cast<double>(iso->relax.max_steps), model.relax_steps);
+        length.steps += std::min(static_cast<double>(iso->relax.max_steps), model.relax_steps);
       }
     } else if (const auto* shear = std::get_if<core::ShearStage>(&stage)) {
-      steps = std::max(shear->minimum_axial_strain, shear->window) / shear->axial_rate / dt;
+      length.strain = std::max(shear->minimum_axial_strain, shear->window);
+      length.steps = length.strain / shear->axial_rate / dt;
+      length.check_interval = shear->check_interval;
     }
-    visit(steps, phi);
+    visit(length, phi, dt);
   }
 }
 
@@ -71,15 +83,37 @@ double planned_time_step(const core::Job& job) {
 
 double estimated_steps(const core::Job& job, double start_solid_fraction, const CostModel& model) {
   double total = 0.0;
-  walk(job, start_solid_fraction, model, [&](double steps, double) { total += steps; });
+  walk(job, start_solid_fraction, model,
+       [&](const StageLength& length, double, double) { total += length.steps; });
   return total;
 }
 
 double estimated_final_solid_fraction(const core::Job& job, double start_solid_fraction,
                                       const CostModel& model) {
   double phi = start_solid_fraction;
-  walk(job, start_solid_fraction, model, [&](double, double now) { phi = now; });
+  walk(job, start_solid_fraction, model,
+       [&](const StageLength&, double now, double) { phi = now; });
   return phi;
+}
+
+double estimated_rows(const core::Job& job, double start_solid_fraction, const CostModel& model) {
+  const core::Recording& recording = job.recording;
+  double total = 0.0;
+  walk(job, start_solid_fraction, model, [&](const StageLength& length, double, double dt) {
+    total += 2.0;  // the stage's first and last observation
+    if (length.check_interval == 0) {
+      return;
+    }
+    double due = 0.0;  // rows the intervals ask for
+    if (recording.strain_interval > 0.0) {
+      due += length.strain / recording.strain_interval;
+    }
+    if (recording.time_interval > 0.0) {
+      due += length.steps * dt / recording.time_interval;
+    }
+    total += std::min(due, length.steps / static_cast<double>(length.check_interval));
+  });
+  return total;
 }
 
 }  // namespace jam::campaign

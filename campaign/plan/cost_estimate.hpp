@@ -39,4 +39,9 @@ double estimated_steps(const core::Job& job, double start_solid_fraction,
 double estimated_final_solid_fraction(const core::Job& job, double start_solid_fraction,
                                       const CostModel& model = {});
 
+/// Rows a job is expected to record: two per stage, and the rows its recording intervals ask for
+/// along the expected length of each stage, at most one per check.
+double estimated_rows(const core::Job& job, double start_solid_fraction,
+                      const CostModel& model = {});
+
 }  // namespace jam::campaign

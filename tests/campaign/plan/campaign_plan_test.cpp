@@ -226,6 +226,19 @@ TEST(CampaignPlan, APlanThatCannotFitInMemoryIsRefusedWithTheNumbers) {
       << message;
 }
 
+TEST(CampaignPlan, AJobThatWouldRecordTooManyRowsIsRefusedUpFront) {
+  json set = compression_set();
+  set["stages"][2]["isotropic"]["strain_rate"] = 1e-3;  // a slow compression, many checks
+  set["recording"] = {{"time_interval", 1e-9}};
+  const std::string message = error_of(campaign_with(json::array({set})));
+  EXPECT_NE(message.find("sets[0].recording: expected a recording of at most recording.max_rows "
+                         "= 1000000 rows per job (job 0 would record about"),
+            std::string::npos)
+      << message;
+  set["recording"] = {{"time_interval", 1e-9}, {"max_rows", 100000000}};
+  EXPECT_EQ(error_of(campaign_with(json::array({set}))), "");
+}
+
 TEST(CampaignPlan, UnreadableFileIsAnError) {
   EXPECT_THROW(read_campaign_file("/nonexistent/campaign.json"), CampaignSpecError);
 }
