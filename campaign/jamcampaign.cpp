@@ -5,12 +5,14 @@
 #include <mpi.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "plan/campaign_plan.hpp"
 #include "plan/plan_summary.hpp"
 #include "run/campaign_run.hpp"
 #include "run/interrupts.hpp"
+#include "run/store_path.hpp"
 #include "store/store.hpp"
 
 int main(int argc, char** argv) {
@@ -36,11 +38,20 @@ int main(int argc, char** argv) {
   app.add_flag("--dry-run", dry_run, "list the expanded jobs and the cost estimate; run nothing");
   app.add_option("--format", format, "how the plan is printed: text, or json (one object)")
       ->check(CLI::IsMember({"text", "json"}));
+  // A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
+  const CLI::Validator finite_positive(
+      [](const std::string& text) {
+        double x = 0.0;
+        return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x > 0.0
+                   ? std::string()
+                   : "expected a finite number > 0, not " + text;
+      },
+      "POSITIVE");
   app.add_option("--checkpoint-seconds", options.checkpoint_seconds,
                  "wall time between a running job's checkpoints [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   app.add_option("--status-seconds", options.status_seconds, "wall time between status lines [s]")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +70,16 @@ int main(int argc, char** argv) {
   }
   if (options.store_path.empty()) {
     options.store_path = plan.name + ".h5";
+  }
+  try {
+    // One spelling for every path to the same store: a symbolic link or ".." cannot give two
+    // masters two locks on one store.
+    options.store_path = jam::campaign::resolved_store_path(options.store_path);
+  } catch (const std::exception& e) {
+    if (rank == 0) {
+      std::cerr << "jamcampaign: --store " << e.what() << std::endl;
+    }
+    return finish(jam::campaign::ExitStatus::bad_input);
   }
   if (rank == 0 && format == "json") {
     std::cout << jam::campaign::plan_summary_json(plan).dump(1) << std::endl;

@@ -1,8 +1,10 @@
 #include "job/job_json.hpp"
 
+#include "job/json_file.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 
 namespace jam::campaign {
@@ -222,7 +224,12 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         "maximum_solid_fraction", s.maximum_solid_fraction,
         [&](double x) { return x > s.minimum_solid_fraction && x < 0.74; },
         "a solid fraction in (minimum_solid_fraction, 0.74)");
+    if (s.minimum_solid_fraction >= s.maximum_solid_fraction) {
+      f.fail(f.at("minimum_solid_fraction"), "a solid fraction below maximum_solid_fraction (" +
+                                                 std::to_string(s.maximum_solid_fraction) + ")");
+    }
     s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+    s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
     if (f.has("relax_after")) {
       s.relax_after = true;
       s.relax = parse_relax(f.object("relax_after"), false);
@@ -242,6 +249,10 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
         "maximum_axial_strain", s.maximum_axial_strain,
         [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
         "a strain > 0, not below minimum_axial_strain");
+    if (s.minimum_axial_strain > s.maximum_axial_strain) {
+      f.fail(f.at("minimum_axial_strain"), "a strain not above maximum_axial_strain (" +
+                                               std::to_string(s.maximum_axial_strain) + ")");
+    }
     s.window = f.number("window", s.window, positive, "a positive strain window");
     s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
     s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
@@ -253,6 +264,11 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
   if (kind == "save") {
     core::SaveStage s;
     s.name = f.text("name", s.name);
+    // The name becomes a file name (jamjob's NAME.jamstate) and an HDF5 group name.
+    if (s.name.find_first_of(std::string("/\0", 2)) != std::string::npos || s.name == "." ||
+        s.name == "..") {
+      f.fail(f.at("name"), "a plain name: no '/', no NUL byte, not '.' or '..'");
+    }
     f.finish();
     return s;
   }
@@ -286,31 +302,41 @@ core::Job parse_job(const json& description, const std::string& source) {
                                                    non_negative, "a strain interval >= 0");
   job.recording.time_interval = recording.number("time_interval", job.recording.time_interval,
                                                  non_negative, "a time interval >= 0 [s]");
+  job.recording.max_rows =
+      recording.integer("max_rows", job.recording.max_rows, 1, "an integer >= 1 [rows per job]");
   recording.finish();
 
   const json& stages = top.required("stages", "a non-empty array of stages");
   if (!stages.is_array() || stages.empty()) {
     top.fail("stages", "a non-empty array of stages");
   }
+  std::map<std::string, std::size_t> saved;  // save name -> its stage
   for (std::size_t k = 0; k < stages.size(); ++k) {
-    job.stages.push_back(parse_stage(stages[k], "stages[" + std::to_string(k) + "]", source));
+    const std::string at = "stages[" + std::to_string(k) + "]";
+    job.stages.push_back(parse_stage(stages[k], at, source));
+    if (const auto* save = std::get_if<core::SaveStage>(&job.stages.back())) {
+      const auto [first, fresh] = saved.emplace(save->name, k);
+      if (!fresh) {
+        top.fail(at + ".save.name", "a name no other save stage of the job uses (\"" + save->name +
+                                        "\" is saved by stages[" + std::to_string(first->second) +
+                                        "] already)");
+      }
+    }
   }
   top.finish();
   return job;
 }
 
-core::Job read_job_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw JobSpecError(path + ": cannot open the job file");
-  }
-  json description;
+json read_job_description(const std::string& path) {
   try {
-    description = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw JobSpecError(path + ": not valid JSON: " + e.what());
+    return read_json_file(path);
+  } catch (const std::invalid_argument& e) {
+    throw JobSpecError(e.what());
   }
-  return parse_job(description, path);
+}
+
+core::Job read_job_file(const std::string& path) {
+  return parse_job(read_job_description(path), path);
 }
 
 }  // namespace jam::campaign

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -12,6 +11,7 @@
 #include <set>
 
 #include "job/job_json.hpp"
+#include "job/json_file.hpp"
 #include "plan/content_hash.hpp"
 #include "plan/cost_estimate.hpp"
 
@@ -262,6 +262,14 @@ std::set<std::string> saved_specimens(const json& stages) {
   return names;
 }
 
+// Bytes one planned job of a set takes in memory: its JSON description (as a parsed tree,
+// about eight times its text), its parsed stages, hash and parameters.
+double planned_job_bytes(const SetSpec& s, const json& defaults) {
+  return 8.0 * static_cast<double>(s.stages.dump().size() + s.overrides.dump().size() +
+                                   defaults.dump().size()) +
+         4096.0;
+}
+
 double physical_memory_bytes() {
   return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
@@ -387,15 +395,23 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
   // Number the jobs in the file's order, then build them in dependency order.
   std::vector<std::size_t> first(sets.size(), 0);
   std::size_t total = 0;
+  double plan_bytes = 0.0;
   for (std::size_t k = 0; k < sets.size(); ++k) {
     first[k] = total;
     total += counts[k];
+    plan_bytes += static_cast<double>(counts[k]) * planned_job_bytes(sets[k], defaults);
+  }
+  const double memory = physical_memory_bytes();
+  if (check_memory && plan_bytes > 0.5 * memory) {
+    check.fail("sets", "a plan that fits in memory (" + std::to_string(total) +
+                           " jobs need about " + std::to_string(plan_bytes / 1e9) +
+                           " GB to plan; this machine has " + std::to_string(memory / 1e9) +
+                           " GB, and half of it is the limit)");
   }
   plan.jobs.resize(total);
   plan.sets.resize(sets.size());
   std::vector<double> final_phi(total, 0.0);
   std::map<std::string, std::size_t> job_by_hash;
-  const double memory = physical_memory_bytes();
   for (const std::size_t k : order) {
     const SetSpec& s = sets[k];
     plan.sets[k].name = s.name;
@@ -466,6 +482,14 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
                        " GB; this machine has " + std::to_string(memory / 1e9) + " GB)");
       }
       job.estimated_steps = estimated_steps(job.job, start_phi);
+      const double rows = estimated_rows(job.job, start_phi);
+      if (rows > static_cast<double>(job.job.recording.max_rows)) {
+        check.fail(s.path + ".recording", "a recording of at most recording.max_rows = " +
+                                              std::to_string(job.job.recording.max_rows) +
+                                              " rows per job (job " + std::to_string(j) +
+                                              " would record about " + std::to_string(rows) +
+                                              "; a larger strain_interval or time_interval)");
+      }
       final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
       job.hash = content_hash(json{{"job", description}, {"start", start}}.dump());
       const auto [it, fresh] = job_by_hash.emplace(job.hash, job.index);
@@ -487,15 +511,11 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
 }
 
 CampaignPlan read_campaign_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw CampaignSpecError(path + ": cannot open the campaign file");
-  }
   json campaign;
   try {
-    campaign = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw CampaignSpecError(path + ": not valid JSON: " + e.what());
+    campaign = read_json_file(path);
+  } catch (const std::invalid_argument& e) {
+    throw CampaignSpecError(e.what());
   }
   return plan_campaign(campaign, path);
 }

@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -16,6 +15,7 @@
 #include "run/job_execution.hpp"
 #include "run/job_files.hpp"
 #include "run/scheduler.hpp"
+#include "run/set_aside.hpp"
 #include "run/store_lock.hpp"
 #include "store/store.hpp"
 
@@ -48,12 +48,11 @@ std::string describe(const PlannedJob& job) {
 }
 
 // Moves a damaged store aside, so that a new one can be built from the job files.
-void set_aside(const std::string& path, const std::string& why) {
-  const std::string aside = path + ".damaged-" + std::to_string(std::time(nullptr));
-  std::filesystem::rename(path, aside);
+void set_aside_store(const std::string& path, const std::string& why) {
+  const std::filesystem::path aside = set_aside(path, "damaged");
   std::filesystem::remove(write_marker(path));
-  std::cout << "jamcampaign: " << why << "; moved to " << aside << ", rebuilding the store from "
-            << path << ".jobs/" << std::endl;
+  std::cout << "jamcampaign: " << why << "; moved to " << aside.string()
+            << ", rebuilding the store from " << path << ".jobs/" << std::endl;
 }
 
 // Opens the store, rebuilding a damaged one.
@@ -61,7 +60,7 @@ Store open_store(const CampaignPlan& plan, const std::string& path) {
   try {
     return Store(path, plan);
   } catch (const StoreDamaged& e) {
-    set_aside(path, e.what());
+    set_aside_store(path, e.what());
     return Store(path, plan);
   }
 }
@@ -110,10 +109,18 @@ class Master {
     }
     const JobRecord record{e.end == ExecutionEnd::done ? JobStatus::done : JobStatus::failed, rank,
                            e.wall_seconds, e.steps, e.failure};
+    std::optional<core::JobState> finished;
+    if (e.end == ExecutionEnd::done) {
+      finished =
+          files_.read_job_state(files_.result(job.hash), job.hash, describe(job) + " runs again");
+      if (!finished) {
+        schedule_.requeue(k);
+        return;
+      }
+    }
     write_to_store([&] {
-      if (e.end == ExecutionEnd::done) {
-        const core::JobState finished = core::read_job_state_file(files_.result(job.hash).string());
-        store_.write_done(job, finished.result, record);
+      if (finished) {
+        store_.write_done(job, finished->result, record);
       } else {
         store_.write_failed(job, record);
       }
@@ -185,8 +192,10 @@ class Master {
   std::vector<JobStatus> import_job_files() {
     try {
       import_once();
+    } catch (const StoreUnwritable&) {
+      throw;
     } catch (const StoreError& e) {
-      set_aside(options_.store_path, std::string("cannot write the store: ") + e.what());
+      set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
       import_once();
     }
@@ -199,12 +208,37 @@ class Master {
         continue;
       }
       if (std::filesystem::exists(files_.result(job.hash))) {
-        const core::JobState finished = core::read_job_state_file(files_.result(job.hash).string());
-        store_.write_done(job, finished.result,
-                          {JobStatus::done, -1, 0.0, finished.result.steps, ""});
+        // A damaged result is set aside, and the job runs again.
+        if (const auto finished = files_.read_job_state(files_.result(job.hash), job.hash,
+                                                        describe(job) + " runs again")) {
+          store_.write_done(job, finished->result,
+                            {JobStatus::done, -1, 0.0, finished->result.steps, ""});
+        }
       } else if (std::filesystem::exists(files_.failure(job.hash))) {
         const JobFailure f = files_.read_failure(job.hash);
         store_.write_failed(job, {JobStatus::failed, -1, f.wall_seconds, f.steps, f.reason});
+      }
+    }
+    // A job still to run starts from a finished job's result file: one lost or damaged makes
+    // that job run again first.
+    std::vector<bool> verified(plan_.jobs.size(), false);
+    for (const auto& job : plan_.jobs) {
+      if (store_.status(job.index) != JobStatus::pending || !job.source) {
+        continue;
+      }
+      const PlannedJob& source = plan_.jobs[job.source->job];
+      if (verified[source.index] || store_.status(source.index) != JobStatus::done) {
+        continue;
+      }
+      const std::filesystem::path result = files_.result(source.hash);
+      const std::string again = describe(source) + " runs again for the jobs that start from it";
+      if (!std::filesystem::exists(result)) {
+        std::cerr << "jamcampaign: " << result.string() << " is missing; " << again << std::endl;
+        store_.forget(source);
+      } else if (files_.read_job_state(result, source.hash, again)) {
+        verified[source.index] = true;
+      } else {
+        store_.forget(source);
       }
     }
   }
@@ -215,8 +249,10 @@ class Master {
   void write_to_store(Write&& write) {
     try {
       write();
+    } catch (const StoreUnwritable&) {
+      throw;
     } catch (const StoreError& e) {
-      set_aside(options_.store_path, std::string("cannot write the store: ") + e.what());
+      set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
       store_ = Store(options_.store_path, plan_);
       import_job_files();
     }
@@ -380,7 +416,9 @@ int run_master(const CampaignPlan& plan, const RunOptions& options, MPI_Comm com
 }
 
 void run_worker(const CampaignPlan& plan, const RunOptions& options, MPI_Comm comm) {
-  const JobFiles files(options.store_path);
+  // The job folder is the master's to create, once it has accepted the store: a refused store
+  // path gets nothing written beside it.
+  std::optional<JobFiles> files;
   const auto stop_requested = [comm] {
     if (interrupt_requested() || launcher_lost()) {
       return true;
@@ -404,7 +442,10 @@ void run_worker(const CampaignPlan& plan, const RunOptions& options, MPI_Comm co
     if (job < 0) {
       return;
     }
-    const Execution e = execute_job(plan, static_cast<std::size_t>(job), files, control);
+    if (!files) {
+      files.emplace(options.store_path);
+    }
+    const Execution e = execute_job(plan, static_cast<std::size_t>(job), *files, control);
     const std::string text = to_json(static_cast<std::size_t>(job), e).dump();
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, report_tag, comm);
   }
@@ -416,19 +457,22 @@ int run_campaign(const CampaignPlan& plan, const RunOptions& options, MPI_Comm c
   int rank = 0, ranks = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &ranks);
-  if (ranks == 1) {
-    return run_alone(plan, options);
+  if (ranks > 1) {
+    remember_launcher();
   }
-  remember_launcher();
   // The master opens the store first; if it cannot, every rank stops with its status.
   int status = ExitStatus::complete;
   if (rank == 0) {
     try {
-      status = run_master(plan, options, comm, ranks);
+      // Whatever is at the store path and is not this campaign's store is refused before anything
+      // is written beside it (no lock file, no job folder).
+      inspect_store(options.store_path, plan);
+      status = ranks == 1 ? run_alone(plan, options) : run_master(plan, options, comm, ranks);
     } catch (const StoreError& e) {
-      // Refused before any job was handed out (another campaign's store, or one in use):
-      // the workers are idle and exit cleanly.
-      if (!dynamic_cast<const StoreMismatch*>(&e) && !dynamic_cast<const StoreBusy*>(&e)) {
+      // Refused before any job was handed out (not this campaign's store, one in use, or a
+      // folder this process may not write): the workers are idle and exit cleanly.
+      if (!dynamic_cast<const StoreMismatch*>(&e) && !dynamic_cast<const StoreBusy*>(&e) &&
+          !dynamic_cast<const StoreUnwritable*>(&e)) {
         throw;
       }
       std::cerr << "jamcampaign: " << e.what() << std::endl;

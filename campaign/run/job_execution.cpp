@@ -32,6 +32,13 @@ core::State source_specimen(const CampaignPlan& plan, const PlannedJob& job,
                            job.source->specimen + "'");
 }
 
+// The runner's state, marked with its job's hash.
+core::JobState saved(const core::JobRunner& runner, const PlannedJob& job) {
+  core::JobState state = runner.save();
+  state.job_identity = job.hash;
+  return state;
+}
+
 // Job-file I/O: its errors are the run's, not the job's.
 template <class Io>
 auto job_file(const std::string& what, Io&& io) {
@@ -56,10 +63,15 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
   std::int64_t steps = 0;
   try {
     std::optional<core::JobRunner> runner;
+    std::optional<core::JobState> resumed;
     if (std::filesystem::exists(checkpoint)) {
-      runner.emplace(job.job, job_file("checkpoint", [&] {
-                       return core::read_job_state_file(checkpoint.string());
-                     }));
+      resumed = job_file("checkpoint", [&] {
+        return files.read_job_state(
+            checkpoint, job.hash, "job " + std::to_string(job.index) + " restarts from its start");
+      });
+    }
+    if (resumed) {
+      runner.emplace(job.job, *resumed);
       execution.resumed = true;
     } else if (job.source) {
       runner.emplace(job.job, job_file("starting specimen",
@@ -74,7 +86,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       const bool stop = control.stop_requested && control.stop_requested();
       if (stop || seconds_since(last_checkpoint) >= control.checkpoint_seconds) {
         job_file("checkpoint", [&] {
-          core::write_job_state_file(checkpoint.string(), runner->save());
+          core::write_job_state_file(checkpoint.string(), saved(*runner, job));
           return 0;
         });
         last_checkpoint = Clock::now();
@@ -92,7 +104,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       execution.outcome = result.outcomes.back().stage + ": " + result.outcomes.back().outcome;
     }
     job_file("result", [&] {
-      core::write_job_state_file(files.result(job.hash).string(), runner->save());
+      core::write_job_state_file(files.result(job.hash).string(), saved(*runner, job));
       return 0;
     });
     std::filesystem::remove(checkpoint);

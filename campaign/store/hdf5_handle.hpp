@@ -19,6 +19,13 @@ class StoreError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A file beside the store (its lock, its write marker) that the system does not let this process
+/// write; the message gives the system's reason. Not damage: nothing is set aside.
+class StoreUnwritable : public StoreError {
+ public:
+  using StoreError::StoreError;
+};
+
 /// One HDF5 identifier, closed with the function that matches its kind.
 class Handle {
  public:
@@ -66,6 +73,16 @@ double read_double_attribute(hid_t object, const std::string& name);
 std::int64_t read_integer_attribute(hid_t object, const std::string& name);
 bool has_attribute(hid_t object, const std::string& name);
 
+/// Texts longer than this [bytes] are written by write_text as datasets: the attributes of one
+/// object share its header, which holds at most 64 KiB.
+inline constexpr std::size_t text_attribute_limit = 8 * 1024;
+
+/// A text under a group: a string attribute of that name, or a scalar string dataset of that
+/// name when it is longer than text_attribute_limit (written anew if present).
+void write_text(hid_t group, const std::string& name, const std::string& value);
+/// A text written by write_text, whichever form it took.
+std::string read_text(hid_t group, const std::string& name);
+
 /// A scalar fixed-length string dataset.
 void write_string_dataset(hid_t location, const std::string& path, const std::string& value);
 std::string read_string_dataset(hid_t location, const std::string& path);
@@ -73,6 +90,10 @@ std::string read_string_dataset(hid_t location, const std::string& path);
 /// A dataset of rows × cols elements of memory type type (rank 1 when cols is 0), written whole.
 Handle write_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t rows,
                      std::uint64_t cols, const void* data);
+/// A rank-1 dataset of n elements of memory type type, written whole, in one chunk with a
+/// Fletcher-32 checksum: a flipped bit in it is an error when it is read (StoreError).
+Handle write_checked_dataset(hid_t location, const std::string& path, hid_t type, std::uint64_t n,
+                             const void* data);
 /// The shape of a dataset: {rows, cols}, cols 0 for rank 1, both 0 for a scalar.
 std::pair<std::uint64_t, std::uint64_t> dataset_shape(hid_t location, const std::string& path);
 /// Reads a whole dataset into data, converting to memory type type.

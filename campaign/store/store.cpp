@@ -5,9 +5,9 @@
 #include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
@@ -49,10 +49,12 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   const Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, file_access().get()),
                     H5Fclose, path + ": cannot create the store");
   const hid_t root = file.get();
+  // The identity first: it then lies in the file's first kilobyte, where inspect_store still
+  // finds it in a store cut short.
   write_attribute(root, "format", std::string(store_format));
+  write_attribute(root, "campaign_hash", plan.hash);
   write_attribute(root, "format_version", store_format_version);
   write_attribute(root, "campaign_name", plan.name);
-  write_attribute(root, "campaign_hash", plan.hash);
   write_attribute(root, "campaign_file", plan.source_file);
   write_attribute(root, "conventions",
                   std::string("SI units unless a dataset's unit attribute says otherwise; "
@@ -84,7 +86,7 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   write_dataset(root, "/jobs/parameters", text.get(), plan.jobs.size(), 0, parameters.data());
   for (const auto& set : plan.sets) {
     const Handle group = open_group(root, "/sets/" + set.name, true);
-    write_attribute(group.get(), "description", set.description);
+    write_text(group.get(), "description", set.description);
     write_attribute(group.get(), "jobs", static_cast<std::int64_t>(set.jobs.size()));
   }
   if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) {
@@ -113,30 +115,23 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
     e.source_index = job.source ? static_cast<std::int64_t>(job.source->job) : -1;
     e.estimated_steps = job.estimated_steps;
   }
-  if (!std::filesystem::exists(path)) {
+  const StoreInspection found = inspect_store(path, plan);
+  if (found.finding == StoreFinding::damaged_this_campaign) {
+    throw StoreDamaged(found.why);
+  }
+  if (found.finding == StoreFinding::absent) {
     const std::string creating = path + ".creating";
     create_layout(creating, plan, entries_);
     std::filesystem::rename(creating, path);
   }
-  if (std::ifstream marker(write_marker(path)); marker) {
-    std::string hash;
-    marker >> hash;
-    if (hash == plan.hash) {
-      // Never open a file whose metadata a kill may have left half-written: HDF5 can crash on
-      // it. The job files rebuild it.
-      throw StoreDamaged(path + ": the last write to it was interrupted");
-    }
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw StoreDamaged(path + ": not an HDF5 file (or damaged)");
-  }
-  check_identity(plan);
   open();
   const hid_t root = file_.get();
   try {
     const Handle type = job_table_type();
     if (dataset_shape(root, "/jobs/table").first != entries_.size()) {
-      throw StoreDamaged(path + ": the job table does not have one row per job");
+      throw StoreDamaged(
+          path +
+          ": a damaged store of this campaign (its job table does not have one row per job)");
     }
     std::vector<JobTableEntry> stored(entries_.size());
     read_dataset(root, "/jobs/table", type.get(), stored.data());
@@ -148,7 +143,7 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
       std::memcpy(entries_[k].failure, stored[k].failure, sizeof stored[k].failure);
     }
   } catch (const StoreError& e) {
-    throw StoreDamaged(path + ": damaged store (" + e.what() + ")");
+    throw StoreDamaged(path + ": a damaged store of this campaign (" + e.what() + ")");
   }
   try {
     for (const auto& job : plan.jobs) {
@@ -158,28 +153,7 @@ Store::Store(const std::string& path, const CampaignPlan& plan) : path_(path), h
     }
     close();
   } catch (const StoreError& e) {
-    throw StoreDamaged(path + ": damaged store (" + e.what() + ")");
-  }
-}
-
-void Store::check_identity(const CampaignPlan& plan) const {
-  // Read-only and before any write marker: a store of another campaign is left as it was.
-  const hid_t opened = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, file_access().get());
-  if (opened < 0) {
-    throw StoreDamaged(path_ + ": HDF5 cannot open it (damaged, or locked by another process)");
-  }
-  const Handle file(opened, H5Fclose, path_);
-  const hid_t root = file.get();
-  if (!has_attribute(root, "format") || read_string_attribute(root, "format") != store_format) {
-    throw StoreMismatch(path_ + ": not a jamcampaign store; give another --store");
-  }
-  const std::string hash = read_string_attribute(root, "campaign_hash");
-  if (hash != plan.hash) {
-    throw StoreMismatch(path_ + ": this store holds campaign '" +
-                        read_string_attribute(root, "campaign_name") + "' (hash " + hash +
-                        ", from " + read_string_attribute(root, "campaign_file") +
-                        "), not campaign '" + plan.name + "' (hash " + plan.hash + ") of " +
-                        plan.source_file + "; give another --store or remove this one");
+    throw StoreDamaged(path + ": a damaged store of this campaign (" + e.what() + ")");
   }
 }
 
@@ -191,8 +165,10 @@ void Store::open() {
   const bool written = fd >= 0 &&
                        ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) &&
                        ::fsync(fd) == 0;
+  const int error = errno;
   if ((fd >= 0 && ::close(fd) != 0) || !written) {
-    throw StoreError(marker + ": cannot write the write marker");
+    throw StoreUnwritable(marker +
+                          ": cannot write the store's write marker: " + std::strerror(error));
   }
   const hid_t opened = H5Fopen(path_.c_str(), H5F_ACC_RDWR, file_access().get());
   if (opened < 0) {
@@ -240,8 +216,8 @@ Handle Store::new_job_group(const PlannedJob& job) {
       file_.get(), job_group_path(job.set, static_cast<std::int64_t>(job.set_index)), true);
   write_attribute(group.get(), "hash", job.hash);
   write_attribute(group.get(), "index", static_cast<std::int64_t>(job.index));
-  write_attribute(group.get(), "parameters", job.parameters.dump());
-  write_attribute(group.get(), "job", job.description.dump());
+  write_text(group.get(), "parameters", job.parameters.dump());
+  write_text(group.get(), "job", job.description.dump());
   return group;
 }
 
@@ -281,7 +257,7 @@ void Store::write_done(const PlannedJob& job, const core::JobResult& result,
   for (const auto& o : result.outcomes) {
     outcomes.push_back({{"stage", o.stage}, {"outcome", o.outcome}, {"steps", o.steps}});
   }
-  write_attribute(group.get(), "outcomes", outcomes.dump());
+  write_text(group.get(), "outcomes", outcomes.dump());
   write_attribute(group.get(), "steps", result.steps);
   write_rows(group.get(), result.rows);
 
@@ -339,11 +315,18 @@ void Store::write_failed(const PlannedJob& job, const JobRecord& record) {
   open();
   Handle group = new_job_group(job);
   write_attribute(group.get(), "status", std::string("failed"));
-  write_attribute(group.get(), "failure", record.failure);
+  write_text(group.get(), "failure", record.failure);
   flush();
   write_entry(job.index,
               {JobStatus::failed, record.rank, record.wall_seconds, record.steps, record.failure});
   group = Handle();
+  close();
+}
+
+void Store::forget(const PlannedJob& job) {
+  open();
+  remove_job_data(job);
+  write_entry(job.index, {JobStatus::pending, -1, 0.0, 0, ""});
   close();
 }
 

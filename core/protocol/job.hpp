@@ -21,6 +21,9 @@ namespace jam::core {
 struct Recording {
   double strain_interval = 1e-3;  ///< [-]
   double time_interval = 0.0;     ///< [s]
+  /// A job that would record more rows than this fails (about 170 bytes a row in memory): rows
+  /// are kept whole until the job ends, and a tiny interval must not exhaust the memory.
+  std::int64_t max_rows = 1'000'000;
 };
 
 /// Everything that defines a job.
@@ -51,6 +54,9 @@ struct Row {
   /// The row of an observation.
   static Row of(const Observation& o, double young_modulus, std::int32_t stage);
 };
+
+/// The store's name of the first column of r that is not finite (NaN or ±inf), or nullptr.
+const char* first_non_finite(const Row& r);
 
 /// How a stage ended.
 struct StageOutcome {

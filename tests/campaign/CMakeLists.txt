@@ -3,6 +3,11 @@ add_executable(test_campaign_job ${job_tests})
 target_link_libraries(test_campaign_job PRIVATE jam::job GTest::gtest_main)
 gtest_discover_tests(test_campaign_job DISCOVERY_TIMEOUT 60)
 
+# jamjob refuses bad input before writing anything, and fails a job with non-finite numbers.
+add_test(NAME campaign.jamjob_refuses_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/job/jamjob_test.sh $<TARGET_FILE:jamjob>)
+set_tests_properties(campaign.jamjob_refuses_bad_input PROPERTIES TIMEOUT 120)
+
 foreach(area plan store run)
   file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   add_executable(test_campaign_${area} ${area_tests})
@@ -28,3 +33,21 @@ add_test(NAME campaign.failed_jobs_are_recorded
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure_test.sh $<TARGET_FILE:jamcampaign>
                  $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/failing.json)
 set_tests_properties(campaign.failed_jobs_are_recorded PROPERTIES TIMEOUT 120 LABELS mpi)
+
+# What is not a store of this campaign is refused (status 2), untouched, nothing written beside it.
+add_test(NAME campaign.foreign_paths_are_refused
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/refusal_test.sh $<TARGET_FILE:jamcampaign>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.foreign_paths_are_refused PROPERTIES TIMEOUT 240 LABELS mpi)
+
+# The lock is on the resolved store path: a symbolic link or ".." cannot make two masters.
+add_test(NAME campaign.lock_holds_for_every_spelling
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/lock_test.sh $<TARGET_FILE:jamcampaign>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.lock_holds_for_every_spelling PROPERTIES TIMEOUT 120 LABELS mpi)
+
+# Damaged checkpoints and results are set aside and their jobs run again: the same numbers.
+add_test(NAME campaign.damaged_job_files_heal
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/heal_test.sh $<TARGET_FILE:jamcampaign>
+                 $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.damaged_job_files_heal PROPERTIES TIMEOUT 180 LABELS mpi)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace jam::campaign {
 namespace {
@@ -193,7 +194,49 @@ TEST(CampaignPlan, ErrorsNameFileAndPath) {
   list["sets"][0]["parameters"]["phi_0"] = {{"list", {0.5, 0.55}}};
   EXPECT_NE(error_of(list).find("parameters"), std::string::npos);
 
+  json twin_saves = campaign;
+  twin_saves["sets"][0]["stages"].push_back({{"save", {{"name", "dense"}}}});
+  EXPECT_NE(error_of(twin_saves).find("sets[0] (set compression, job 0): stages[4].save.name"),
+            std::string::npos)
+      << error_of(twin_saves);
+
+  json escaping = campaign;
+  escaping["sets"][0]["stages"][3]["save"]["name"] = "../dense";
+  EXPECT_NE(error_of(escaping).find("stages[3].save.name: expected a plain name"),
+            std::string::npos);
+
   EXPECT_EQ(error_of(campaign), "");
+}
+
+TEST(CampaignPlan, APlanThatCannotFitInMemoryIsRefusedWithTheNumbers) {
+  // 1000 sets of a million jobs: a billion jobs, terabytes to plan.
+  json sets = json::array();
+  for (int k = 0; k < 1000; ++k) {
+    json set = compression_set();
+    char name[16];
+    std::snprintf(name, sizeof name, "s%d", k);
+    set["name"] = name;
+    set["count"] = 1'000'000;
+    sets.push_back(set);
+  }
+  const std::string message = error_of(campaign_with(sets));
+  EXPECT_NE(message.find("c.json: sets: expected a plan that fits in memory (1000000000 jobs need "
+                         "about"),
+            std::string::npos)
+      << message;
+}
+
+TEST(CampaignPlan, AJobThatWouldRecordTooManyRowsIsRefusedUpFront) {
+  json set = compression_set();
+  set["stages"][2]["isotropic"]["strain_rate"] = 1e-3;  // a slow compression, many checks
+  set["recording"] = {{"time_interval", 1e-9}};
+  const std::string message = error_of(campaign_with(json::array({set})));
+  EXPECT_NE(message.find("sets[0].recording: expected a recording of at most recording.max_rows "
+                         "= 1000000 rows per job (job 0 would record about"),
+            std::string::npos)
+      << message;
+  set["recording"] = {{"time_interval", 1e-9}, {"max_rows", 100000000}};
+  EXPECT_EQ(error_of(campaign_with(json::array({set}))), "");
 }
 
 TEST(CampaignPlan, UnreadableFileIsAnError) {

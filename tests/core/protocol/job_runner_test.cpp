@@ -1,10 +1,12 @@
 // Stages and the job runner on small specimens (a few hundred grains, seconds).
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -124,6 +126,55 @@ TEST(JobRunner, AStageListWithoutInsertNeedsAStartingSpecimen) {
   EXPECT_THROW(JobRunner{job}, std::invalid_argument);
 }
 
+TEST(JobRunner, ANonFiniteRecordedValueFailsTheJobAndIsNeverRecorded) {
+  // E = 1e300 makes the stresses overflow: q/E is inf, the unbalanced-force ratio NaN.
+  Job job;
+  job.material.young_modulus = 1e300;
+  job.stages = {InsertStage{0.6, kSide, 3}, quick_relax(0.0, 2000)};
+  JobRunner runner(job);
+  try {
+    runner.run_to_end();
+    FAIL() << "a job recording non-finite numbers finished";
+  } catch (const NumericalBlowUp& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite recorded value"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(runner.finished());
+  for (const Row& row : runner.result().rows) {
+    EXPECT_EQ(first_non_finite(row), nullptr);
+  }
+}
+
+TEST(JobRunner, AJobRecordingMoreRowsThanItsLimitFailsWithTheNumbers) {
+  Job job;
+  job.recording.time_interval = 1e-12;  // a row at every check
+  job.recording.max_rows = 20;
+  job.stages = {InsertStage{0.5, kSide, 5}, quick_relax(0.0, 20000)};
+  JobRunner runner(job);
+  try {
+    runner.run_to_end();
+    FAIL() << "the row limit was not enforced";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("more than recording.max_rows = 20 rows"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(runner.result().rows.size(), 20u);
+}
+
+TEST(Row, TheFirstNonFiniteColumnIsNamed) {
+  Row row;
+  EXPECT_EQ(first_non_finite(row), nullptr);
+  row.deviatoric = std::numeric_limits<double>::infinity();
+  EXPECT_STREQ(first_non_finite(row), "q");
+  row.unbalanced_force_ratio = std::nan("");
+  EXPECT_STREQ(first_non_finite(row), "q");
+  row.deviatoric = 0.0;
+  EXPECT_STREQ(first_non_finite(row), "unbalanced_force_ratio");
+  row.stress[4] = -std::numeric_limits<double>::infinity();
+  EXPECT_STREQ(first_non_finite(row), "stress_xz");
+}
+
 TEST(Relax, FrictionlessRelaxationOfAnOverlappedInsertionLeavesNoLargeOverlap) {
   const JobResult& r = prepared();
   ASSERT_GE(r.outcomes.size(), 2u);
@@ -228,6 +279,21 @@ TEST(Isotropic, AnExpandedGasStopsAtTheSolidFractionBound) {
   EXPECT_GT(end, expand.minimum_solid_fraction * (1.0 - 1e-3));
 }
 
+TEST(Isotropic, AStrainRateTooSlowForAnyTargetEndsAtItsStepCap) {
+  Job job;
+  IsotropicStage crawl;
+  crawl.strain_rate = 1e-12;
+  crawl.target_pressure = 1e-3;
+  crawl.max_steps = 3000;
+  job.stages = {InsertStage{0.5, kSide, 4}, quick_relax(0.0, 20000), crawl};
+  JobRunner runner(job);
+  runner.run_to_end();
+  ASSERT_EQ(runner.result().outcomes.size(), 3u);
+  EXPECT_EQ(runner.result().outcomes.back().outcome, "step_limit");
+  EXPECT_EQ(runner.result().outcomes.back().steps, 3000);
+  EXPECT_GT(IsotropicStage{}.max_steps, 100'000'000);  // the default is generous
+}
+
 TEST(Shear, KeepsTheVolumeAndTheBPathExactly) {
   const JobResult& r = prepared();
   Job job;
@@ -285,8 +351,9 @@ TEST(JobRunner, StoppedAndResumedAtArbitraryStepsInEveryStageContinuesBitForBit)
   JobRunner straight(job);
   straight.run_to_end();
 
-  const std::string path =
-      (std::filesystem::path(testing::TempDir()) / "job_resume.jamstate").string();
+  const std::string path = (std::filesystem::path(testing::TempDir()) /
+                            ("job_resume_" + std::to_string(::getpid()) + ".jamstate"))
+                               .string();
   JobState state = JobRunner(job).save();
   int stops = 0;
   std::set<std::int64_t> stages_stopped_in;
