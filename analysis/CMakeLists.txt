@@ -11,6 +11,7 @@ add_library(jam_analysis
   envelope/octahedral_plane.cpp
   envelope/failure_criteria.cpp
   envelope/failure_envelopes.cpp
+  envelope/stress_ratio.cpp
   export/atomic_text_file.cpp
   export/exported_grains.cpp
   export/vtu_file.cpp
