@@ -5,40 +5,18 @@
 #include <filesystem>
 #include <fstream>
 
-#include "protocol/job_state_file.hpp"
 #include "report/figures.hpp"
 #include "report/report_files.hpp"
-#include "run/job_execution.hpp"
-#include "store/store.hpp"
+#include "tiny_store.hpp"
 
 namespace jam::analysis {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The tiny campaign, run job by job without MPI into a store; jobs listed in skip stay pending.
-std::string make_store(const fs::path& folder, const std::set<std::size_t>& skip = {}) {
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  const std::string path = (folder / "tiny.h5").string();
-  const campaign::CampaignPlan plan = campaign::read_campaign_file(JAM_TINY_CAMPAIGN);
-  campaign::Store store(path, plan);
-  const campaign::JobFiles files(path);
-  for (const auto& job : plan.jobs) {  // the tiny campaign lists sources before dependants
-    if (skip.contains(job.index)) {
-      continue;
-    }
-    const auto e = campaign::execute_job(plan, job.index, files, {600.0, {}});
-    EXPECT_EQ(e.end, campaign::ExecutionEnd::done) << e.failure;
-    store.write_done(job, core::read_job_state_file(files.result(job.hash).string()).result,
-                     {campaign::JobStatus::done, 0, e.wall_seconds, e.steps, ""});
-  }
-  return path;
-}
-
 TEST(CampaignAnalysis, ReportHasEveryContractKey) {
   const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_full";
-  const campaign::StoreReader store(make_store(folder));
+  const campaign::StoreReader store(make_tiny_store(folder));
   const CampaignAnalysis a = analyse_campaign(store);
   EXPECT_EQ(a.done, 5u);
   EXPECT_EQ(a.compressions.size(), 2u);  // the dense preparations are specimens, not tests
@@ -85,7 +63,7 @@ TEST(CampaignAnalysis, ReportHasEveryContractKey) {
 
 TEST(CampaignAnalysis, PartialStoreSaysWhatIsMissing) {
   const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_partial";
-  const campaign::StoreReader store(make_store(folder, {1, 3, 4}));
+  const campaign::StoreReader store(make_tiny_store(folder, {1, 3, 4}));
   const CampaignAnalysis a = analyse_campaign(store);
   EXPECT_EQ(a.done, 2u);
   EXPECT_EQ(a.pending, 3u);
