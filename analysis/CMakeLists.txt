@@ -30,5 +30,17 @@ add_library(jam::analysis_report ALIAS jam_analysis_report)
 target_include_directories(jam_analysis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_analysis_report PUBLIC jam::analysis jam::campaign)
 
+# Stores of one campaign with one knob changed, compared with a reference store: accuracy
+# against cost.
+add_library(jam_analysis_compare
+  compare/answers.cpp
+  compare/paired_differences.cpp
+  compare/pareto_front.cpp
+  compare/store_comparison.cpp
+  compare/compare_files.cpp
+  compare/compare_figure.cpp)
+add_library(jam::analysis_compare ALIAS jam_analysis_compare)
+target_link_libraries(jam_analysis_compare PUBLIC jam::analysis_report)
+
 add_executable(jamanalyze jamanalyze.cpp)
-target_link_libraries(jamanalyze PRIVATE jam::analysis_report CLI11::CLI11)
+target_link_libraries(jamanalyze PRIVATE jam::analysis_compare CLI11::CLI11)

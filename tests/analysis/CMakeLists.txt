@@ -14,3 +14,13 @@ target_link_libraries(test_analysis_report PRIVATE jam::analysis_report GTest::g
 target_compile_definitions(test_analysis_report PRIVATE
   JAM_TINY_CAMPAIGN="${PROJECT_SOURCE_DIR}/tests/campaign/campaigns/tiny.json")
 gtest_discover_tests(test_analysis_report TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60)
+
+# The comparison of stores: hand-made analyses and two tiny stores made by the test.
+file(GLOB compare_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp)
+add_executable(test_analysis_compare ${compare_sources})
+target_link_libraries(test_analysis_compare PRIVATE jam::analysis_compare GTest::gtest_main)
+# The tiny store of the report tests.
+target_include_directories(test_analysis_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
+target_compile_definitions(test_analysis_compare PRIVATE
+  JAM_TINY_CAMPAIGN="${PROJECT_SOURCE_DIR}/tests/campaign/campaigns/tiny.json")
+gtest_discover_tests(test_analysis_compare TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,123 @@
+#include "compare/answers.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include "envelope/stress_ratio.hpp"
+
+namespace jam::analysis {
+
+namespace {
+
+Answer jamming_density_at(const CampaignAnalysis& a, const std::string& name, double phi_0) {
+  Answer answer;
+  answer.name = name;
+  const CompressionTest* test = reference_test(a, phi_0);
+  if (!test) {
+    answer.detail = "no compression test";
+    return answer;
+  }
+  char detail[160];
+  std::snprintf(detail, sizeof detail, "%s %zu, phi_0 = %.4f%s", test->label.set.c_str(),
+                test->label.set_index, test->phi_0,
+                test->fit_z4.converged ? "" : ", Eq. 4 fit did not converge");
+  answer.detail = detail;
+  answer.job = test->label.set + " " + std::to_string(test->label.set_index);
+  if (test->fit_z4.converged) {
+    answer.value = test->fit_z4.law.phi_j;
+    answer.stat_error = test->fit_z4.standard_error.phi_j;
+  }
+  return answer;
+}
+
+// M(b) of the Mohr–Coulomb fit; its error δM = |dM/ds|·δ(sin φ), dM/ds by central difference.
+Answer stress_ratio_at(const CampaignAnalysis& a, const std::string& name, double b) {
+  Answer answer;
+  answer.name = name;
+  const EnvelopeFit& fit = a.mohr_coulomb;
+  if (!fit.converged) {
+    answer.detail = "no Mohr-Coulomb fit";
+    return answer;
+  }
+  const auto ratio = [&](double s) {
+    return critical_stress_ratio(FailureCriterion::mohr_coulomb, s, b);
+  };
+  answer.value = ratio(fit.constant);
+  const double step = 1e-6;
+  if (fit.constant - step > 0.0 && fit.constant + step < 1.0) {
+    const double slope = (ratio(fit.constant + step) - ratio(fit.constant - step)) / (2 * step);
+    answer.stat_error = std::abs(slope) * fit.standard_error;
+  }
+  answer.detail = "Mohr-Coulomb over " + std::to_string(fit.points) + " critical states";
+  return answer;
+}
+
+}  // namespace
+
+std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
+  std::vector<Answer> answers;
+  answers.push_back({"phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
+                     std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau", ""});
+  answers.push_back(jamming_density_at(a, "phi_j_0.5233", 0.5233));
+  answers.push_back(jamming_density_at(a, "phi_j_0.5762", 0.5762));
+  answers.push_back(
+      {"friction_angle_deg", a.friction_angle.degrees, a.friction_angle.standard_error,
+       "Mohr-Coulomb over " + std::to_string(a.mohr_coulomb.points) + " critical states", ""});
+  answers.push_back(stress_ratio_at(a, "M_b0", 0.0));
+  answers.push_back(stress_ratio_at(a, "M_b0.5", 0.5));
+  answers.push_back(stress_ratio_at(a, "M_b1", 1.0));
+  answers.push_back({"csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
+                     std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states", ""});
+  std::size_t liquefied = 0;
+  for (const auto& s : a.critical_states) {
+    liquefied += s.liquefied;
+  }
+  const auto tests = a.critical_states.size();
+  answers.push_back({"liquefied_fraction",
+                     tests ? static_cast<double>(liquefied) / static_cast<double>(tests) : NAN, NAN,
+                     std::to_string(liquefied) + " of " + std::to_string(tests) + " shear tests",
+                     ""});
+  return answers;
+}
+
+const std::string& answer_definition(const std::string& name) {
+  static const std::map<std::string, std::string> definitions = {
+      {"phi_jm",
+       "minimal jamming density: mean phi_j (Eq. 4, C = Z4) of the plateau tests, "
+       "error by bootstrap over tests (analysis/README.md)"},
+      {"phi_j_0.5233",
+       "phi_j of the Eq. 4 fit with C = Z4 of the compression test whose phi_0 "
+       "is nearest 0.5233 (among those reaching p' >= 0.01), fit standard error"},
+      {"phi_j_0.5762",
+       "phi_j of the Eq. 4 fit with C = Z4 of the compression test whose phi_0 "
+       "is nearest 0.5762 (among those reaching p' >= 0.01), fit standard error"},
+      {"friction_angle_deg",
+       "friction angle [deg] of the Mohr-Coulomb envelope fitted to the "
+       "steady critical states, error delta(sin phi)/cos phi"},
+      {"M_b0", "critical q/p' at b = 0 on the Mohr-Coulomb envelope, 6 sin phi/(3 - sin phi)"},
+      {"M_b0.5", "critical q/p' at b = 0.5 on the Mohr-Coulomb envelope, sqrt(3) sin phi"},
+      {"M_b1", "critical q/p' at b = 1 on the Mohr-Coulomb envelope, 6 sin phi/(3 + sin phi)"},
+      {"csl_distance_mean",
+       "mean |phi_state - phi_line(p')| of the steady critical states from "
+       "the loosest jammed compression line; no statistical error"},
+      {"liquefied_fraction", "liquefied shear tests over all shear tests; no statistical error"},
+      {"paired_phi_j",
+       "mean over compression tests of the same job (set, index) of "
+       "phi_j(candidate) - phi_j(reference), Eq. 4 with C = Z4; error sd/sqrt(n)"},
+      {"paired_q_over_p",
+       "mean over shear tests of the same job steady in both of "
+       "q/p'(candidate) - q/p'(reference); error sd/sqrt(n)"},
+      {"paired_ln_p",
+       "mean over shear tests of the same job steady in both of "
+       "ln p'(candidate) - ln p'(reference), the relative change of the critical "
+       "p' at (nearly) the same phi; error sd/sqrt(n)"}};
+  const auto found = definitions.find(name);
+  if (found == definitions.end()) {
+    throw std::invalid_argument("answer_definition: no answer named " + name);
+  }
+  return found->second;
+}
+
+}  // namespace jam::analysis

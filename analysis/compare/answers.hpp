@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// The answers of one campaign that a comparison of stores puts side by side, each a number with
+/// its statistical error where the analysis gives one (report/campaign_analysis.hpp).
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "report/campaign_analysis.hpp"
+
+namespace jam::analysis {
+
+/// One answer of one store.
+struct Answer {
+  std::string name;
+  double value = std::numeric_limits<double>::quiet_NaN();  ///< NaN: the store does not give it
+  /// One standard error (the answer's unit); NaN when the analysis gives none.
+  double stat_error = std::numeric_limits<double>::quiet_NaN();
+  std::string detail;  ///< where it comes from (which test, how many states)
+  /// The job it is read from ("set index"); empty for an answer of the whole campaign.
+  std::string job;
+};
+
+/// The answers of a campaign, in this order: phi_jm; phi_j_0.5233 and phi_j_0.5762 (Eq. 4 with
+/// C = Z⁴ of reference_test at that φ_0, with the fit's standard error); friction_angle_deg
+/// (Mohr–Coulomb, degrees); M_b0, M_b0.5, M_b1 (critical q/p' of the Mohr–Coulomb fit at
+/// b = 0, 0.5, 1, envelope/stress_ratio.hpp, error propagated from that of sin φ);
+/// csl_distance_mean (mean |Δφ| of the critical states from the loosest jammed line, no error);
+/// liquefied_fraction (liquefied shear tests over all shear tests, no error).
+std::vector<Answer> campaign_answers(const CampaignAnalysis& analysis);
+
+/// The definition of an answer (also of the paired ones, paired_phi_j, paired_q_over_p and
+/// paired_ln_p), for the output files. Throws std::invalid_argument for an unknown name.
+const std::string& answer_definition(const std::string& name);
+
+}  // namespace jam::analysis
