@@ -1,6 +1,7 @@
 #include "compare/store_comparison.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -84,11 +85,18 @@ void mark_pareto_fronts(Comparison& comparison) {
 }
 
 void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
-  c.notes.push_back(c.throughput
-                        ? "cost: core-seconds = particle-steps / " + std::to_string(*c.throughput) +
-                              " particle-steps per second (--throughput)"
-                        : "cost: no --throughput given, core-seconds are the summed "
-                          "wall seconds of the done jobs (worker-seconds)");
+  if (c.throughput) {
+    char text[128];
+    std::snprintf(text, sizeof text,
+                  "cost: core-seconds = particle-steps / %.4g particle-steps per second "
+                  "(--throughput)",
+                  *c.throughput);
+    c.notes.push_back(text);
+  } else {
+    c.notes.push_back(
+        "cost: no --throughput given, core-seconds are the summed wall seconds of the done "
+        "jobs (worker-seconds)");
+  }
   const auto& reference = stores.front().analysis;
   for (std::size_t s = 0; s < stores.size(); ++s) {
     const auto& a = stores[s].analysis;
