@@ -1,68 +1,187 @@
 /// @file
 /// jamanalyze: a campaign store (finished or not) to the paper's answers: report.json,
-/// report.md, CSV tables and the figures as PNG.
+/// report.md, CSV tables and the figures as PNG. With --compare, a reference store and candidate
+/// stores of the same campaign with one knob changed to the error of each answer against its
+/// cost: compare.csv, compare.json, compare.md and figures/compare.png.
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
 
+#include "compare/compare_figure.hpp"
+#include "compare/compare_files.hpp"
+#include "compare/store_comparison.hpp"
 #include "export/lammps_dump.hpp"
 #include "export/vtu_file.hpp"
 #include "report/campaign_analysis.hpp"
 #include "report/figures.hpp"
 #include "report/report_files.hpp"
 
+namespace {
+
+// Writes each SET/INDEX/SPECIMEN of exports as OUT/specimens/SET.INDEX.SPECIMEN.vtu and .dump.
+void export_specimens(const jam::campaign::StoreReader& store,
+                      const std::vector<std::string>& exports, const std::string& out) {
+  for (const auto& target : exports) {
+    const auto first = target.find('/'), second = target.rfind('/');
+    const jam::campaign::StoredJob* job = nullptr;
+    if (first != std::string::npos && second != first) {
+      for (const auto& j : store.jobs()) {
+        if (j.set == target.substr(0, first) &&
+            std::to_string(j.set_index) == target.substr(first + 1, second - first - 1)) {
+          job = &j;
+        }
+      }
+    }
+    if (!job) {
+      throw std::invalid_argument("--export " + target +
+                                  ": expected SET/INDEX/SPECIMEN naming a job of the store");
+    }
+    const std::string name = target.substr(second + 1);
+    const jam::core::State state = store.specimen(*job, name);
+    const std::filesystem::path base =
+        std::filesystem::path(out) / "specimens" /
+        (job->set + "." + std::to_string(job->set_index) + "." + name);
+    std::filesystem::create_directories(base.parent_path());
+    jam::analysis::write_vtu(base.string() + ".vtu", state);
+    jam::analysis::write_lammps_dump(base.string() + ".dump", state);
+    std::cout << "jamanalyze: wrote " << base.string() << ".vtu and .dump\n";
+  }
+}
+
+// The single-store report: report.md, report.json, tables and figures.
+void report(const std::string& store_path, const std::vector<std::string>& exports,
+            const std::string& out) {
+  const jam::campaign::StoreReader store(store_path);
+  export_specimens(store, exports, out);
+  const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store);
+  std::vector<std::string> notes;
+  const auto figures = jam::analysis::write_figures(analysis, out, notes);
+  jam::analysis::write_report_files(analysis, out, figures);
+  for (const auto& note : notes) {
+    std::cout << "jamanalyze: " << note << "\n";
+  }
+  for (const auto& missing : analysis.missing) {
+    std::cout << "jamanalyze: missing: " << missing << "\n";
+  }
+  std::cout << "jamanalyze: " << analysis.done << " of " << analysis.jobs << " jobs analysed; "
+            << figures.size() << " figures; report in " << out << "/report.md and " << out
+            << "/report.json" << std::endl;
+}
+
+std::string shown(double x, const char* format) {
+  if (!std::isfinite(x)) {
+    return "-";
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, format, x);
+  return text;
+}
+
+// One line per store (its cost), then one line per answer: the reference's value and each
+// candidate's error ± its statistical error, "!" when significant, "P" on the Pareto front.
+void print_comparison(const jam::analysis::Comparison& c) {
+  for (const auto& s : c.stores) {
+    std::cout << "jamanalyze: " << (s.reference ? "reference " : "candidate ") << s.label << " ("
+              << s.path << "): " << s.done << " of " << s.jobs << " jobs done, "
+              << shown(s.cost.particle_steps, "%.4g") << " particle-steps, "
+              << shown(s.cost.worker_seconds, "%.1f") << " worker-seconds, cost "
+              << shown(s.cost.core_seconds, "%.1f") << " core-seconds\n";
+  }
+  for (const auto& note : c.notes) {
+    std::cout << "jamanalyze: " << note << "\n";
+  }
+  for (std::size_t k = 0; k < c.stores.front().answers.size(); ++k) {
+    const auto& ref = c.stores.front().answers[k];
+    std::cout << "jamanalyze: " << ref.answer.name << " = " << shown(ref.answer.value, "%.5g")
+              << " ± " << shown(ref.answer.stat_error, "%.2g") << (ref.pareto ? " P" : "");
+    for (std::size_t s = 1; s < c.stores.size(); ++s) {
+      const auto& a = c.stores[s].answers[k];
+      std::cout << "; " << c.stores[s].label << ": " << shown(a.error, "%+.3g") << " ± "
+                << shown(a.error_stat, "%.2g")
+                << (a.pairs ? " (n " + std::to_string(a.pairs) + ")" : "")
+                << (a.significant.value_or(false) ? " !" : "") << (a.pareto ? " P" : "");
+    }
+    std::cout << "\n";
+  }
+}
+
+// The comparison of stores[1..] with stores[0]: compare.csv, .json, .md and the figure.
+void compare(const std::vector<std::string>& paths, const std::string& out,
+             std::optional<double> throughput) {
+  std::vector<std::unique_ptr<jam::campaign::StoreReader>> readers;
+  for (const auto& path : paths) {  // every store opens before anything is written
+    readers.push_back(std::make_unique<jam::campaign::StoreReader>(path));
+  }
+  jam::analysis::prepare_output_folder(out);
+  std::vector<jam::analysis::AnalysedStore> stores;
+  for (const auto& store : readers) {
+    stores.push_back(jam::analysis::analyse_store(*store, throughput));
+  }
+  const jam::analysis::Comparison comparison = jam::analysis::compare_stores(stores, throughput);
+  std::vector<std::string> notes;
+  const auto figure = jam::analysis::write_comparison_figure(comparison, out, notes);
+  jam::analysis::write_comparison_files(comparison, out, figure);
+  print_comparison(comparison);
+  for (const auto& note : notes) {
+    std::cout << "jamanalyze: " << note << "\n";
+  }
+  std::cout << "jamanalyze: " << stores.size() - 1 << " candidates compared; " << out
+            << "/compare.md, compare.csv, compare.json" << (figure ? ", " + *figure : std::string())
+            << std::endl;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"jamanalyze: jamming densities, critical states and failure envelopes of a store"};
   std::string store_path, out = "analysis";
-  app.add_option("store", store_path, "campaign store (HDF5)")->required();
-  std::vector<std::string> exports;
-  app.add_option("--out", out, "output folder (report.json, report.md, tables/, figures/)");
-  app.add_option("--export", exports,
-                 "SET/INDEX/SPECIMEN: also write that saved specimen as OUT/specimens/"
-                 "SET.INDEX.SPECIMEN.vtu (ParaView) and .dump (LAMMPS text dump, OVITO); "
-                 "repeatable");
+  auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
+  std::vector<std::string> exports, compared;
+  double throughput = 0.0;
+  app.add_option("--out", out,
+                 "output folder (report.json, report.md, tables/, figures/; with --compare "
+                 "compare.csv, compare.json, compare.md, figures/compare.png)");
+  auto* export_option =
+      app.add_option("--export", exports,
+                     "SET/INDEX/SPECIMEN: also write that saved specimen as OUT/specimens/"
+                     "SET.INDEX.SPECIMEN.vtu (ParaView) and .dump (LAMMPS text dump, OVITO); "
+                     "repeatable");
+  auto* compare_option =
+      app.add_option("--compare", compared,
+                     "REF.h5 CAND.h5 [CAND.h5 ...]: the error of each answer of each candidate "
+                     "store against the reference store, against its cost")
+          ->expected(2, std::numeric_limits<int>::max())
+          ->excludes(store_option)
+          ->excludes(export_option);
+  auto* throughput_option =
+      app.add_option("--throughput", throughput,
+                     "particle-steps per second of one core: cost = particle-steps / throughput "
+                     "(default: the stores' summed wall seconds)")
+          ->check(
+              [](const std::string& text) {
+                const double x = std::strtod(text.c_str(), nullptr);
+                return std::isfinite(x) && x > 0.0
+                           ? std::string()
+                           : "expected a positive number of particle-steps per second, got " + text;
+              },
+              "POSITIVE")
+          ->needs(compare_option);
   CLI11_PARSE(app, argc, argv);
   try {
-    const jam::campaign::StoreReader store(store_path);
-    for (const auto& target : exports) {
-      const auto first = target.find('/'), second = target.rfind('/');
-      const jam::campaign::StoredJob* job = nullptr;
-      if (first != std::string::npos && second != first) {
-        for (const auto& j : store.jobs()) {
-          if (j.set == target.substr(0, first) &&
-              std::to_string(j.set_index) == target.substr(first + 1, second - first - 1)) {
-            job = &j;
-          }
-        }
-      }
-      if (!job) {
-        throw std::invalid_argument("--export " + target +
-                                    ": expected SET/INDEX/SPECIMEN naming a job of the store");
-      }
-      const std::string name = target.substr(second + 1);
-      const jam::core::State state = store.specimen(*job, name);
-      const std::filesystem::path base =
-          std::filesystem::path(out) / "specimens" /
-          (job->set + "." + std::to_string(job->set_index) + "." + name);
-      std::filesystem::create_directories(base.parent_path());
-      jam::analysis::write_vtu(base.string() + ".vtu", state);
-      jam::analysis::write_lammps_dump(base.string() + ".dump", state);
-      std::cout << "jamanalyze: wrote " << base.string() << ".vtu and .dump\n";
+    if (!compared.empty()) {
+      compare(compared, out,
+              throughput_option->count() > 0 ? std::optional<double>(throughput) : std::nullopt);
+    } else if (!store_path.empty()) {
+      report(store_path, exports, out);
+    } else {
+      throw std::invalid_argument("a store (STORE --out DIR) or --compare REF CAND ... needed");
     }
-    const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store);
-    std::vector<std::string> notes;
-    const auto figures = jam::analysis::write_figures(analysis, out, notes);
-    jam::analysis::write_report_files(analysis, out, figures);
-    for (const auto& note : notes) {
-      std::cout << "jamanalyze: " << note << "\n";
-    }
-    for (const auto& missing : analysis.missing) {
-      std::cout << "jamanalyze: missing: " << missing << "\n";
-    }
-    std::cout << "jamanalyze: " << analysis.done << " of " << analysis.jobs << " jobs analysed; "
-              << figures.size() << " figures; report in " << out << "/report.md and " << out
-              << "/report.json" << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "jamanalyze: " << e.what() << std::endl;
     return 2;
