@@ -131,7 +131,8 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
   for (const auto& note : notes) {
     std::cout << "jamanalyze: " << note << "\n";
   }
-  std::cout << "jamanalyze: " << stores.size() - 1 << " candidates compared; " << out
+  std::cout << "jamanalyze: " << stores.size() - 1
+            << (stores.size() == 2 ? " candidate" : " candidates") << " compared; " << out
             << "/compare.md, compare.csv, compare.json" << (figure ? ", " + *figure : std::string())
             << std::endl;
 }

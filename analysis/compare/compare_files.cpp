@@ -72,8 +72,10 @@ std::string cell(const ComparedStore& store, const ComparedAnswer& c) {
 std::string markdown(const Comparison& comparison, const std::optional<std::string>& figure) {
   const ComparedStore& reference = comparison.stores.front();
   std::ostringstream md;
-  md << "# Accuracy against cost: " << comparison.stores.size() - 1 << " candidates against "
-     << reference.campaign << "\n\n";
+  const std::size_t candidates = comparison.stores.size() - 1;
+  md << "# Accuracy against cost: " << candidates
+     << (candidates == 1 ? " candidate" : " candidates") << " against " << reference.campaign
+     << "\n\n";
   md << "Reference: `" << reference.campaign << "` (store `" << reference.path << "`, "
      << reference.done << " of " << reference.jobs << " jobs done). The reference column gives "
      << "its answers ± their statistical error; a candidate's column its error, candidate − "
