@@ -140,7 +140,10 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"jamanalyze: jamming densities, critical states and failure envelopes of a store"};
+  CLI::App app{
+      "jamanalyze: jamming densities, critical states and failure envelopes of a store; with "
+      "--compare, the error of each answer of candidate stores against a reference store and "
+      "its cost"};
   std::string store_path, out = "analysis";
   auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
   std::vector<std::string> exports, compared;
