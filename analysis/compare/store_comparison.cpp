@@ -44,7 +44,8 @@ std::vector<ComparedAnswer> compared_answers(const AnalysedStore& reference,
     c.reference_value = theirs[k].value;
     c.error = mine[k].value - theirs[k].value;
     c.error_stat = std::hypot(mine[k].stat_error, theirs[k].stat_error);
-    if (mine[k].job != theirs[k].job) {  // another test than the reference's: not comparable
+    if (mine[k].job != theirs[k].job && !mine[k].job.empty() && !theirs[k].job.empty()) {
+      // Another test than the reference's: not comparable.
       c.error = c.error_stat = std::numeric_limits<double>::quiet_NaN();
     }
     out.push_back(c);
@@ -112,10 +113,11 @@ void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
     }
     const auto& answers = c.stores[s].answers;
     for (std::size_t k = 0; k < answers.size(); ++k) {
-      if (answers[k].answer.job != c.stores.front().answers[k].answer.job) {
-        c.notes.push_back(a.store_path + ": " + answers[k].answer.name + " is read from " +
-                          answers[k].answer.job + ", the reference's from " +
-                          c.stores.front().answers[k].answer.job + ": no error");
+      const std::string& job = answers[k].answer.job;
+      const std::string& reference_job = c.stores.front().answers[k].answer.job;
+      if (job != reference_job && !job.empty() && !reference_job.empty()) {
+        c.notes.push_back(a.store_path + ": " + answers[k].answer.name + " is read from " + job +
+                          ", the reference's from " + reference_job + ": no error");
       }
     }
     if (s > 0 && a.jobs != reference.jobs) {

@@ -90,6 +90,24 @@ TEST(StoreComparison, NotesASeedThatDiffers) {
                std::invalid_argument);
 }
 
+TEST(StoreComparison, ATestReadFromAnotherJobHasNoError) {
+  AnalysedStore moved = store("laptop-x-1", 0.5790, 0.5905, 50.0);
+  moved.analysis.compressions.pop_back();  // φ_j at 0.5762 then comes from compression 0
+  AnalysedStore none = store("laptop-x-2", 0.5790, 0.5905, 50.0);
+  none.analysis.compressions.clear();
+  const Comparison c =
+      compare_stores({store("laptop", 0.5770, 0.5900, 100.0), moved, none}, std::nullopt);
+  EXPECT_TRUE(std::isnan(answer(c.stores[1], "phi_j_0.5762").error));
+  EXPECT_FALSE(answer(c.stores[1], "phi_j_0.5762").pareto);
+  EXPECT_NEAR(answer(c.stores[1], "phi_j_0.5233").error, 0.0020, 1e-12);
+  EXPECT_TRUE(std::isnan(answer(c.stores[2], "phi_j_0.5233").error));
+  // One note for the test read from another job; none for the store without tests.
+  ASSERT_EQ(c.notes.size(), 2u);
+  EXPECT_NE(c.notes[1].find("laptop-x-1.h5: phi_j_0.5762 is read from compression 0, the "
+                            "reference's from compression 1"),
+            std::string::npos);
+}
+
 TEST(StoreComparison, CostOfTheDoneJobs) {
   // A done job of 1000 grains, one of 500, and a failed one, which costs nothing here.
   const auto job = [](std::int64_t grains, campaign::JobStatus status, double seconds,
