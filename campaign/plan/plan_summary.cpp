@@ -24,6 +24,21 @@ std::string duration(double seconds) {
   return format("%.1f h", seconds / 3600.0);
 }
 
+/// A set's estimated particle-steps and its largest specimen.
+struct SetCost {
+  double particle_steps = 0.0;
+  std::int64_t grains = 0;
+};
+
+SetCost set_cost(const CampaignPlan& plan, const JobSet& set) {
+  SetCost cost;
+  for (const std::size_t k : set.jobs) {
+    cost.particle_steps += plan.jobs[k].estimated_steps * static_cast<double>(plan.jobs[k].grains);
+    cost.grains = std::max(cost.grains, plan.jobs[k].grains);
+  }
+  return cost;
+}
+
 }  // namespace
 
 void print_plan_summary(std::ostream& out, const CampaignPlan& plan, int ranks, bool list_jobs) {
@@ -44,16 +59,12 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, int ranks, 
   out << "campaign " << plan.name << " (" << plan.source_file << ", hash " << plan.hash
       << "): " << plan.jobs.size() << " jobs in " << plan.sets.size() << " sets\n";
   for (const auto& set : plan.sets) {
-    double particle_steps = 0.0;
-    std::int64_t grains = 0;
-    for (const std::size_t k : set.jobs) {
-      particle_steps += plan.jobs[k].estimated_steps * static_cast<double>(plan.jobs[k].grains);
-      grains = std::max(grains, plan.jobs[k].grains);
-    }
-    total += particle_steps;
+    const SetCost cost = set_cost(plan, set);
+    total += cost.particle_steps;
     out << format("  %-20s %5zu jobs, N up to %7lld, %10.3g particle-steps, %s of one core\n",
-                  set.name.c_str(), set.jobs.size(), static_cast<long long>(grains), particle_steps,
-                  duration(particle_steps / measured_particle_steps_per_second).c_str());
+                  set.name.c_str(), set.jobs.size(), static_cast<long long>(cost.grains),
+                  cost.particle_steps,
+                  duration(cost.particle_steps / measured_particle_steps_per_second).c_str());
   }
   const double core_seconds = total / measured_particle_steps_per_second;
   out << format("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s", total,
@@ -70,18 +81,14 @@ nlohmann::json plan_summary_json(const CampaignPlan& plan) {
   nlohmann::json sets = nlohmann::json::array();
   double total = 0.0;
   for (const auto& set : plan.sets) {
-    double particle_steps = 0.0;
-    std::int64_t grains = 0;
-    for (const std::size_t k : set.jobs) {
-      particle_steps += plan.jobs[k].estimated_steps * static_cast<double>(plan.jobs[k].grains);
-      grains = std::max(grains, plan.jobs[k].grains);
-    }
-    total += particle_steps;
-    sets.push_back({{"name", set.name},
-                    {"jobs", set.jobs.size()},
-                    {"largest_grains", grains},
-                    {"particle_steps", particle_steps},
-                    {"core_hours", particle_steps / measured_particle_steps_per_second / 3600.0}});
+    const SetCost cost = set_cost(plan, set);
+    total += cost.particle_steps;
+    sets.push_back(
+        {{"name", set.name},
+         {"jobs", set.jobs.size()},
+         {"largest_grains", cost.grains},
+         {"particle_steps", cost.particle_steps},
+         {"core_hours", cost.particle_steps / measured_particle_steps_per_second / 3600.0}});
   }
   return {{"campaign", plan.name},
           {"hash", plan.hash},

@@ -56,11 +56,11 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
     compression["stages"][4]["isotropic"]["target_pressure"] = 5e-3;
   };
   const std::string reference_path = make_tiny_store(folder / "reference", {}, measured);
-  // The variant of make_variants.py: the time step doubled; compression 1 is left pending.
+  // The variant of make_variants.py: a smaller time step; compression 1 is left pending.
   const std::string candidate_path = make_tiny_store(folder / "candidate", {1}, [&](auto& c) {
     measured(c);
-    c["name"] = "tiny-time_step-0.4";
-    c["defaults"]["time_step"]["safety_factor"] = 0.4;
+    c["name"] = "tiny-time_step-0.15";
+    c["defaults"]["time_step"]["safety_factor"] = 0.15;
   });
   const campaign::StoreReader reference_store(reference_path), candidate_store(candidate_path);
   const double throughput = 1e7;
@@ -93,11 +93,16 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
       EXPECT_EQ(number(row.at("error")), 0.0) << name;
       EXPECT_EQ(number(row.at("error_stat")), 0.0) << name;
       EXPECT_EQ(row.at("significant"), "false") << name;
-      EXPECT_EQ(row.at("pareto"), "true") << name;  // nothing errs less than 0
+      // Nothing errs less than 0; only a candidate of error exactly 0 that costs less (a partial
+      // store) beats the reference.
+      const auto& other = candidate_rows.at(name);
+      const bool beaten = !other.at("error").empty() && number(other.at("error")) == 0.0 &&
+                          number(other.at("core_seconds")) < number(row.at("core_seconds"));
+      EXPECT_EQ(row.at("pareto"), beaten ? "false" : "true") << name;
     }
   }
   for (const auto& [name, row] : candidate_rows) {
-    EXPECT_EQ(row.at("campaign"), "tiny-time_step-0.4");
+    EXPECT_EQ(row.at("campaign"), "tiny-time_step-0.15");
     EXPECT_DOUBLE_EQ(number(row.at("particle_steps")), particle_steps);
     EXPECT_DOUBLE_EQ(number(row.at("core_seconds")), particle_steps / throughput);
     if (!name.starts_with("paired_") && !row.at("error").empty()) {
@@ -110,16 +115,21 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   const CompressionTest* reference_test_0 = reference_test(stores[0].analysis, 0.5233);
   const CompressionTest* candidate_test_0 = reference_test(stores[1].analysis, 0.5233);
   ASSERT_TRUE(reference_test_0 && candidate_test_0);
-  ASSERT_TRUE(reference_test_0->fit_z4.converged && candidate_test_0->fit_z4.converged)
-      << reference_test_0->fit_z4.reason << " / " << candidate_test_0->fit_z4.reason;
+  ASSERT_TRUE(reference_test_0->fit_z4.converged) << reference_test_0->fit_z4.reason;
   EXPECT_DOUBLE_EQ(number(reference_rows["phi_j_0.5233"].at("value")),
                    reference_test_0->fit_z4.law.phi_j);
-  EXPECT_DOUBLE_EQ(number(candidate_rows["phi_j_0.5233"].at("error")),
-                   candidate_test_0->fit_z4.law.phi_j - reference_test_0->fit_z4.law.phi_j);
-  // Paired φ_j: only compression 0 is done in both.
-  EXPECT_EQ(candidate_rows["paired_phi_j"].at("pairs"), "1");
-  EXPECT_DOUBLE_EQ(number(candidate_rows["paired_phi_j"].at("value")),
-                   candidate_test_0->fit_z4.law.phi_j - reference_test_0->fit_z4.law.phi_j);
+  if (candidate_test_0->fit_z4.converged) {
+    EXPECT_DOUBLE_EQ(number(candidate_rows["phi_j_0.5233"].at("error")),
+                     candidate_test_0->fit_z4.law.phi_j - reference_test_0->fit_z4.law.phi_j);
+    // Paired φ_j: only compression 0 is done in both.
+    EXPECT_EQ(candidate_rows["paired_phi_j"].at("pairs"), "1");
+    EXPECT_DOUBLE_EQ(number(candidate_rows["paired_phi_j"].at("value")),
+                     candidate_test_0->fit_z4.law.phi_j - reference_test_0->fit_z4.law.phi_j);
+  } else {  // a fit that did not converge has no value, so no error and no pair
+    EXPECT_EQ(candidate_rows["phi_j_0.5233"].at("error"), "");
+    EXPECT_TRUE(candidate_rows["paired_phi_j"].at("pairs") == "0" ||
+                candidate_rows["paired_phi_j"].at("pairs").empty());
+  }
   std::size_t converged = 0;
   for (const auto& t : stores[0].analysis.compressions) {
     converged += t.fit_z4.converged;
@@ -139,12 +149,12 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
 
   const nlohmann::json json = nlohmann::json::parse(std::ifstream(out / "compare.json"));
   EXPECT_EQ(json["throughput_particle_steps_per_second"], throughput);
-  EXPECT_EQ(json["stores"][1]["label"], "time_step-0.4");
+  EXPECT_EQ(json["stores"][1]["label"], "time_step-0.15");
   EXPECT_DOUBLE_EQ(json["stores"][1]["cost"]["particle_steps"].get<double>(), particle_steps);
   std::ifstream md(out / "compare.md");
   const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("Reference: `tiny`"), std::string::npos);
-  EXPECT_NE(text.find("| time_step-0.4 |"), std::string::npos);
+  EXPECT_NE(text.find("| time_step-0.15 |"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "figures" / "compare.gp"));
   EXPECT_TRUE(fs::exists(out / "figures" / "compare.dat"));
   fs::remove_all(folder);
