@@ -109,8 +109,15 @@ int main(int argc, char** argv) {
         static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(n);
     out["time_step_in_use"] = simulation.time_step();
     out["pair_time_step"] = simulation.stable_time_step();
-    out["packing_time_step"] = simulation.packing_time_step().limit;
-    out["packing_time_step_contacts"] = simulation.packing_time_step().contacts;
+    // The exact bound at the last rebuild (the simulation keeps the cheap one where it is enough).
+    const jam::core::NeighborList& list = simulation.neighbors();
+    const jam::core::PackingTimeStep packing_limit = jam::core::packing_time_step(
+        simulation.material(), simulation.particles(), list.build_position(), list.build_lengths(),
+        jam::core::touching_pairs(list.build_position(), simulation.particles().radius,
+                                  list.build_lengths(), list),
+        simulation.scene().friction, true);
+    out["packing_time_step"] = packing_limit.limit;
+    out["packing_time_step_contacts"] = packing_limit.contacts;
     if (energy) {
       out["energy_j"] = {energy_before, after.kinetic_energy() + after.elastic_energy};
     }

@@ -30,18 +30,26 @@ struct GrainBlocks {
 
   /// Upper bound of λ_max(M^-½ G M^-½) for the grain of mass m [kg] and inertia I [kg·m²]: the
   /// largest eigenvalue of [[‖A‖/m, |w|/√(mI)], [|w|/√(mI), ‖B‖/I]].
-  double largest_eigenvalue_bound(double mass, double inertia) const {
-    const double a = largest(translation) / mass;
-    const double b = largest(rotation) / inertia;
+  double largest_eigenvalue_bound(double mass, double inertia, bool exact_blocks) const {
+    const double a = largest(translation, exact_blocks) / mass;
+    const double b = largest(rotation, exact_blocks) / inertia;
     const double c = coupling.norm() / std::sqrt(mass * inertia);
     const double mean = 0.5 * (a + b), half_gap = 0.5 * (a - b);
     return mean + std::sqrt(half_gap * half_gap + c * c);
   }
 
-  static double largest(const Eigen::Matrix3d& m) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-    solver.computeDirect(m, Eigen::EigenvaluesOnly);
-    return std::max(solver.eigenvalues()(2), 0.0);
+  /// Largest eigenvalue of a symmetric 3×3 matrix, or (not exact) an upper bound of it in a few
+  /// flops: with μ = tr/3 the eigenvalues' deviations from μ sum to zero, so the largest is at
+  /// most √(2/3)·‖m − μI‖_F (at most a third above the eigenvalue).
+  static double largest(const Eigen::Matrix3d& m, bool exact) {
+    if (exact) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+      solver.computeDirect(m, Eigen::EigenvaluesOnly);
+      return std::max(solver.eigenvalues()(2), 0.0);
+    }
+    const double mean = m.trace() / 3.0;
+    const double spread = (m - mean * Eigen::Matrix3d::Identity()).squaredNorm();
+    return std::max(mean + std::sqrt(2.0 / 3.0 * spread), 0.0);
   }
 };
 
@@ -57,7 +65,8 @@ Eigen::Vector3d minimum_image(Eigen::Vector3d d, const Eigen::Vector3d& lengths)
 PackingTimeStep packing_time_step(
     const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
     const Eigen::Vector3d& lengths,
-    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction) {
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
+    bool exact_blocks) {
   PackingTimeStep result;
   result.limit = std::numeric_limits<double>::infinity();
   if (contacts.empty()) {
@@ -84,13 +93,14 @@ PackingTimeStep packing_time_step(
     }
     const double mass = particles.mass[static_cast<Eigen::Index>(i)];
     const double inertia = 1.0 / particles.inverse_inertia[static_cast<Eigen::Index>(i)];
-    const double k = stiffness[i].largest_eigenvalue_bound(mass, inertia);
+    const double k = stiffness[i].largest_eigenvalue_bound(mass, inertia, exact_blocks);
     if (k > largest_stiffness) {
       largest_stiffness = k;
       result.grain = static_cast<std::int64_t>(i);
       result.contacts = stiffness[i].contacts;
     }
-    largest_damping = std::max(largest_damping, damping[i].largest_eigenvalue_bound(mass, inertia));
+    largest_damping =
+        std::max(largest_damping, damping[i].largest_eigenvalue_bound(mass, inertia, exact_blocks));
   }
   const double k_bar = 2.0 * largest_stiffness, c_bar = 2.0 * largest_damping;
   result.limit = (std::sqrt(c_bar * c_bar + 4.0 * k_bar) - c_bar) / k_bar;

@@ -35,11 +35,14 @@ struct PackingTimeStep {
 /// in a periodic cuboid of side lengths [m], with the given touching pairs (storage indices,
 /// compared through the minimum image). Lever arms are taken as the radii (the true arm R − δ/2
 /// is shorter, so the bound stays safe); friction off drops the tangential springs and dashpots.
-/// Cost: one pass over the contacts and a few 3×3 eigenvalues per grain.
+/// With exact_blocks the blocks' largest eigenvalues are computed (a few 3×3 eigenvalue problems
+/// per grain); without, each is bounded from its trace and spread in a few flops, which gives a
+/// limit up to about 15 % lower: a cheap first look that is enough when it is above the step.
 PackingTimeStep packing_time_step(
     const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
     const Eigen::Vector3d& lengths,
-    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction);
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
+    bool exact_blocks = true);
 
 /// Pairs of the list whose grains of the given radii [m] overlap at positions [m] in a cuboid of
 /// side lengths [m] (storage indices, g < b), by the minimum image.

@@ -137,9 +137,15 @@ void Simulation::update_time_step() {
   if (neighbors_.build_count() > 0) {
     const auto& at = neighbors_.build_position();
     const auto& lengths = neighbors_.build_lengths();
-    packing_time_step_ = jam::core::packing_time_step(
-        material_, particles_, at, lengths,
-        touching_pairs(at, particles_.radius, lengths, neighbors_), scene_.friction);
+    const auto contacts = touching_pairs(at, particles_.radius, lengths, neighbors_);
+    // The cheap bound first: when even it allows the requested step, the exact one (higher)
+    // would change nothing. Only a step that may be lowered pays for the eigenvalues.
+    packing_time_step_ = jam::core::packing_time_step(material_, particles_, at, lengths, contacts,
+                                                      scene_.friction, false);
+    if (!forced_time_step_ && packing_time_step_.limit < requested_time_step_) {
+      packing_time_step_ = jam::core::packing_time_step(material_, particles_, at, lengths,
+                                                        contacts, scene_.friction, true);
+    }
   }
   time_step_ = forced_time_step_ ? requested_time_step_
                                  : std::min(requested_time_step_, packing_time_step_.limit);

@@ -74,7 +74,8 @@ class Simulation {
   /// Stable limit of an isolated pair in the current scene [s] (see critical_time_step).
   double stable_time_step() const;
   /// Stable limit of the packing at the last neighbour rebuild [s] and the grain that sets it
-  /// (infinite before the first rebuild or without contacts).
+  /// (infinite before the first rebuild or without contacts): the exact bound where it lowered
+  /// the step, the cheap one (lower, still above the step) where it did not.
   const PackingTimeStep& packing_time_step() const { return packing_time_step_; }
   std::int64_t step_count() const { return step_; }
   /// Simulated time [s].
