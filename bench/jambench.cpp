@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
         simulation.material(), simulation.particles(), list.build_position(), list.build_lengths(),
         jam::core::touching_pairs(list.build_position(), simulation.particles().radius,
                                   list.build_lengths(), list),
-        simulation.scene().friction, true);
+        simulation.scene().friction);
     out["packing_time_step"] = packing_limit.limit;
     out["packing_time_step_contacts"] = packing_limit.contacts;
     if (energy) {

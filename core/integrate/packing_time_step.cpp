@@ -3,7 +3,6 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "contact/contact_law.hpp"
 
@@ -60,34 +59,13 @@ Eigen::Vector3d minimum_image(Eigen::Vector3d d, const Eigen::Vector3d& lengths)
   return d;
 }
 
-}  // namespace
-
-PackingTimeStep packing_time_step(
-    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
-    const Eigen::Vector3d& lengths,
-    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
-    bool exact_blocks) {
+// The limit from the grains' blocks, each block's eigenvalue exact or bounded cheaply.
+PackingTimeStep limit_of(const std::vector<GrainBlocks>& stiffness,
+                         const std::vector<GrainBlocks>& damping, const Particles& particles,
+                         bool exact_blocks) {
   PackingTimeStep result;
-  result.limit = std::numeric_limits<double>::infinity();
-  if (contacts.empty()) {
-    return result;
-  }
-  const auto n = static_cast<std::size_t>(particles.size());
-  std::vector<GrainBlocks> stiffness(n), damping(n);
-  for (const auto& [g, b] : contacts) {
-    const double rg = particles.radius[g], rb = particles.radius[b];
-    const PairConstants pc = pair_constants(material, rg, rb, particles.mass[g], particles.mass[b]);
-    const double kt = with_friction ? pc.tangential_stiffness : 0.0;
-    const double ct = with_friction ? pc.tangential_dashpot : 0.0;
-    const Eigen::Vector3d normal =
-        minimum_image(positions.col(b) - positions.col(g), lengths).normalized();
-    stiffness[g].add(normal, pc.normal_stiffness, kt, rg);
-    stiffness[b].add(-normal, pc.normal_stiffness, kt, rb);
-    damping[g].add(normal, pc.normal_dashpot, ct, rg);
-    damping[b].add(-normal, pc.normal_dashpot, ct, rb);
-  }
   double largest_stiffness = 0.0, largest_damping = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < stiffness.size(); ++i) {
     if (stiffness[i].contacts == 0) {
       continue;
     }
@@ -99,12 +77,45 @@ PackingTimeStep packing_time_step(
       result.grain = static_cast<std::int64_t>(i);
       result.contacts = stiffness[i].contacts;
     }
-    largest_damping =
-        std::max(largest_damping, damping[i].largest_eigenvalue_bound(mass, inertia, exact_blocks));
+    if (!damping.empty()) {
+      largest_damping = std::max(largest_damping,
+                                 damping[i].largest_eigenvalue_bound(mass, inertia, exact_blocks));
+    }
   }
   const double k_bar = 2.0 * largest_stiffness, c_bar = 2.0 * largest_damping;
   result.limit = (std::sqrt(c_bar * c_bar + 4.0 * k_bar) - c_bar) / k_bar;
   return result;
+}
+
+}  // namespace
+
+PackingTimeStep packing_time_step(
+    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
+    const Eigen::Vector3d& lengths,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
+    double exact_below) {
+  if (contacts.empty()) {
+    return PackingTimeStep{};
+  }
+  const auto n = static_cast<std::size_t>(particles.size());
+  const bool damped = material.normal_damping > 0.0 || material.tangential_damping > 0.0;
+  std::vector<GrainBlocks> stiffness(n), damping(damped ? n : 0);
+  for (const auto& [g, b] : contacts) {
+    const double rg = particles.radius[g], rb = particles.radius[b];
+    const PairConstants pc = pair_constants(material, rg, rb, particles.mass[g], particles.mass[b]);
+    const double kt = with_friction ? pc.tangential_stiffness : 0.0;
+    const Eigen::Vector3d normal =
+        minimum_image(positions.col(b) - positions.col(g), lengths).normalized();
+    stiffness[g].add(normal, pc.normal_stiffness, kt, rg);
+    stiffness[b].add(-normal, pc.normal_stiffness, kt, rb);
+    if (damped) {
+      const double ct = with_friction ? pc.tangential_dashpot : 0.0;
+      damping[g].add(normal, pc.normal_dashpot, ct, rg);
+      damping[b].add(-normal, pc.normal_dashpot, ct, rb);
+    }
+  }
+  const PackingTimeStep cheap = limit_of(stiffness, damping, particles, false);
+  return cheap.limit < exact_below ? limit_of(stiffness, damping, particles, true) : cheap;
 }
 
 std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::Matrix3Xd& positions,

@@ -15,6 +15,7 @@
 /// rotation and coupling blocks, so the bound never exceeds the true limit.
 
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -26,7 +27,7 @@ namespace jam::core {
 
 /// The packing's stable step and the grain that sets it.
 struct PackingTimeStep {
-  double limit = 0.0;         ///< [s]; infinite without contacts
+  double limit = std::numeric_limits<double>::infinity();  ///< [s]; infinite without contacts
   std::int64_t grain = -1;    ///< storage index of the stiffest grain, −1 without contacts
   std::int64_t contacts = 0;  ///< contacts of that grain
 };
@@ -35,14 +36,15 @@ struct PackingTimeStep {
 /// in a periodic cuboid of side lengths [m], with the given touching pairs (storage indices,
 /// compared through the minimum image). Lever arms are taken as the radii (the true arm R − δ/2
 /// is shorter, so the bound stays safe); friction off drops the tangential springs and dashpots.
-/// With exact_blocks the blocks' largest eigenvalues are computed (a few 3×3 eigenvalue problems
-/// per grain); without, each is bounded from its trace and spread in a few flops, which gives a
-/// limit up to about 15 % lower: a cheap first look that is enough when it is above the step.
+/// Each block's largest eigenvalue is first bounded from its trace and spread in a few flops
+/// (a limit up to about 15 % lower); only when that limit is below exact_below [s] are the
+/// eigenvalues computed (infinity: always exact; the step in use: exact only where it would be
+/// lowered). Undamped materials skip the dashpot blocks.
 PackingTimeStep packing_time_step(
     const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
     const Eigen::Vector3d& lengths,
     const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
-    bool exact_blocks = true);
+    double exact_below = std::numeric_limits<double>::infinity());
 
 /// Pairs of the list whose grains of the given radii [m] overlap at positions [m] in a cuboid of
 /// side lengths [m] (storage indices, g < b), by the minimum image.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -133,19 +132,15 @@ void Simulation::update_time_step() {
   // From the list's build positions and lengths, not the current ones, so that a restored state
   // (which keeps the list) finds the same limit bit for bit.
   packing_time_step_ = PackingTimeStep{};
-  packing_time_step_.limit = std::numeric_limits<double>::infinity();
   if (neighbors_.build_count() > 0) {
     const auto& at = neighbors_.build_position();
     const auto& lengths = neighbors_.build_lengths();
-    const auto contacts = touching_pairs(at, particles_.radius, lengths, neighbors_);
-    // The cheap bound first: when even it allows the requested step, the exact one (higher)
-    // would change nothing. Only a step that may be lowered pays for the eigenvalues.
-    packing_time_step_ = jam::core::packing_time_step(material_, particles_, at, lengths, contacts,
-                                                      scene_.friction, false);
-    if (!forced_time_step_ && packing_time_step_.limit < requested_time_step_) {
-      packing_time_step_ = jam::core::packing_time_step(material_, particles_, at, lengths,
-                                                        contacts, scene_.friction, true);
-    }
+    // Exact eigenvalues only where the cheap bound would lower the step: above it, the exact
+    // (higher) limit would change nothing.
+    packing_time_step_ = jam::core::packing_time_step(
+        material_, particles_, at, lengths,
+        touching_pairs(at, particles_.radius, lengths, neighbors_), scene_.friction,
+        forced_time_step_ ? 0.0 : requested_time_step_);
   }
   time_step_ = forced_time_step_ ? requested_time_step_
                                  : std::min(requested_time_step_, packing_time_step_.limit);
