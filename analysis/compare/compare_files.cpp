@@ -143,6 +143,7 @@ json comparison_json(const Comparison& comparison) {
   out["throughput_particle_steps_per_second"] =
       comparison.throughput ? json(*comparison.throughput) : json(nullptr);
   out["cost_basis"] = comparison.throughput ? "particle_steps / throughput" : "worker_seconds";
+  out["cost_sets"] = comparison.cost_sets;
   out["notes"] = comparison.notes;
   json definitions, stores = json::array();
   for (const auto& s : comparison.stores) {

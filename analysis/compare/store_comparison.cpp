@@ -1,6 +1,7 @@
 #include "compare/store_comparison.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -12,6 +13,28 @@
 namespace jam::analysis {
 
 namespace {
+
+// Adds one cost to a sum and recomputes its core-seconds.
+void add_cost(StoreCost& sum, const StoreCost& one, std::optional<double> throughput) {
+  sum.particle_steps += one.particle_steps;
+  sum.worker_seconds += one.worker_seconds;
+  sum.core_seconds = throughput ? sum.particle_steps / *throughput : sum.worker_seconds;
+}
+
+// The sets every store has.
+std::vector<std::string> common_sets(const std::vector<AnalysedStore>& stores) {
+  std::vector<std::string> common;
+  for (const auto& [set, cost] : stores.front().cost_by_set) {
+    bool everywhere = true;
+    for (const auto& s : stores) {
+      everywhere = everywhere && s.cost_by_set.contains(set);
+    }
+    if (everywhere) {
+      common.push_back(set);
+    }
+  }
+  return common;
+}
 
 // The paired answers of a candidate, as answers whose reference value is 0.
 std::vector<ComparedAnswer> paired_answers(const CampaignAnalysis& reference,
@@ -99,6 +122,23 @@ void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
         "jobs (worker-seconds)");
   }
   const auto& reference = stores.front().analysis;
+  for (const auto& s : stores) {
+    if (s.cost_by_set.size() > c.cost_sets.size()) {
+      std::string common, others;
+      for (const auto& set : c.cost_sets) {
+        common += (common.empty() ? "" : ", ") + set;
+      }
+      for (const auto& [set, cost] : s.cost_by_set) {
+        if (!std::ranges::binary_search(c.cost_sets, set)) {
+          others += (others.empty() ? "" : ", ") + set;
+        }
+      }
+      c.notes.push_back("cost: counted over the sets every store has (" +
+                        (common.empty() ? std::string("none") : common) + "); " +
+                        s.analysis.store_path + " also has " + others +
+                        ", whose cost is left out");
+    }
+  }
   for (std::size_t s = 0; s < stores.size(); ++s) {
     const auto& a = stores[s].analysis;
     if (a.pending > 0 || a.failed > 0) {
@@ -120,7 +160,8 @@ void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
                           ", the reference's from " + reference_job + ": no error");
       }
     }
-    if (s > 0 && a.jobs != reference.jobs) {
+    const bool fewer_sets = stores[s].cost_by_set.size() < stores.front().cost_by_set.size();
+    if (s > 0 && a.jobs != reference.jobs && !fewer_sets) {
       c.notes.push_back(a.store_path + ": " + std::to_string(a.jobs) + " jobs, the reference " +
                         std::to_string(reference.jobs) +
                         ": not one campaign with one knob "
@@ -133,23 +174,34 @@ void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
 
 StoreCost store_cost(const std::vector<campaign::StoredJob>& jobs,
                      std::optional<double> throughput) {
+  StoreCost cost;
+  for (const auto& [set, of_set] : store_cost_by_set(jobs, throughput)) {
+    add_cost(cost, of_set, throughput);
+  }
+  return cost;
+}
+
+std::map<std::string, StoreCost> store_cost_by_set(const std::vector<campaign::StoredJob>& jobs,
+                                                   std::optional<double> throughput) {
   if (throughput && !(std::isfinite(*throughput) && *throughput > 0.0)) {
     throw std::invalid_argument("--throughput: " + std::to_string(*throughput) +
                                 " particle-steps per second is not a positive number");
   }
-  StoreCost cost;
+  std::map<std::string, StoreCost> by_set;
   for (const auto& job : jobs) {
+    StoreCost& cost = by_set[job.set];
     if (job.status == campaign::JobStatus::done) {
-      cost.particle_steps += static_cast<double>(job.grains) * static_cast<double>(job.steps);
-      cost.worker_seconds += job.wall_seconds;
+      StoreCost one;
+      one.particle_steps = static_cast<double>(job.grains) * static_cast<double>(job.steps);
+      one.worker_seconds = job.wall_seconds;
+      add_cost(cost, one, throughput);
     }
   }
-  cost.core_seconds = throughput ? cost.particle_steps / *throughput : cost.worker_seconds;
-  return cost;
+  return by_set;
 }
 
 AnalysedStore analyse_store(const campaign::StoreReader& store, std::optional<double> throughput) {
-  AnalysedStore out{analyse_campaign(store), store_cost(store.jobs(), throughput), 0};
+  AnalysedStore out{analyse_campaign(store), store_cost_by_set(store.jobs(), throughput), 0};
   const nlohmann::json campaign = store.campaign();
   if (campaign.contains("seed") && campaign["seed"].is_number_unsigned()) {
     out.seed = campaign["seed"].get<std::uint64_t>();
@@ -164,9 +216,14 @@ Comparison compare_stores(const std::vector<AnalysedStore>& stores,
   }
   Comparison c;
   c.throughput = throughput;
+  c.cost_sets = common_sets(stores);
   std::set<std::string> labels;
   for (std::size_t s = 0; s < stores.size(); ++s) {
     const CampaignAnalysis& a = stores[s].analysis;
+    StoreCost cost;
+    for (const auto& set : c.cost_sets) {
+      add_cost(cost, stores[s].cost_by_set.at(set), throughput);
+    }
     ComparedStore store{a.store_path,
                         a.campaign_name,
                         label_of(a.campaign_name, stores.front().analysis.campaign_name),
@@ -175,7 +232,7 @@ Comparison compare_stores(const std::vector<AnalysedStore>& stores,
                         a.done,
                         a.failed,
                         a.pending,
-                        stores[s].cost,
+                        cost,
                         compared_answers(stores.front(), stores[s], s == 0)};
     if (!labels.insert(store.label).second) {
       store.label += " (" + std::filesystem::path(a.store_path).stem().string() + ")";

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,11 +31,16 @@ struct StoreCost {
 StoreCost store_cost(const std::vector<campaign::StoredJob>& jobs,
                      std::optional<double> throughput);
 
+/// The cost of each set's done jobs (every set of the store has an entry, also one with none
+/// done); throughput as for store_cost.
+std::map<std::string, StoreCost> store_cost_by_set(const std::vector<campaign::StoredJob>& jobs,
+                                                   std::optional<double> throughput);
+
 /// One store analysed, ready to be compared.
 struct AnalysedStore {
   CampaignAnalysis analysis;
-  StoreCost cost;
-  std::uint64_t seed = 0;  ///< the campaign's seed
+  std::map<std::string, StoreCost> cost_by_set;  ///< by set name
+  std::uint64_t seed = 0;                        ///< the campaign's seed
 };
 
 /// Reads and analyses a store (analyse_campaign) and sums its cost.
@@ -60,6 +66,9 @@ struct ComparedStore {
   std::string label;  ///< the campaign name's suffix after the reference's ("time_step-0.4")
   bool reference = false;
   std::size_t jobs = 0, done = 0, failed = 0, pending = 0;
+  /// The cost of its done jobs in the sets every compared store has (Comparison::cost_sets):
+  /// a variant that keeps only some of the base's sets is priced against the same sets of the
+  /// reference.
   StoreCost cost;
   std::vector<ComparedAnswer> answers;  ///< campaign_answers, then the three paired answers
 };
@@ -68,6 +77,7 @@ struct ComparedStore {
 struct Comparison {
   std::optional<double> throughput;   ///< particle-steps per second of one core, when given
   std::vector<ComparedStore> stores;  ///< the reference first
+  std::vector<std::string> cost_sets; ///< the sets the costs are counted over, sorted
   std::vector<std::string> notes;     ///< the cost basis and anything that weakens a comparison
 };
 

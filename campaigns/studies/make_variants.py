@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes one-knob variants of a campaign file for the accuracy-cost study.
 
-  campaigns/studies/make_variants.py BASE.json KNOB LEVEL [LEVEL ...] [--out DIR]
+  campaigns/studies/make_variants.py BASE.json KNOB LEVEL [LEVEL ...] [--out DIR] [--sets A,B]
 
 KNOB is one of:
   time_step         defaults.time_step.safety_factor (fraction of the stable limit)
@@ -14,7 +14,12 @@ KNOB is one of:
 
 Each variant keeps the base campaign's seed, so every job draws the same specimen as in the base
 (a paired comparison: the difference of an answer is the knob's effect, not seed scatter). It is
-named BASE-KNOB-LEVEL and written to DIR (default: beside BASE)."""
+named BASE-KNOB-LEVEL and written to DIR (default: beside BASE).
+
+--sets A,B keeps only those sets (and the sets their shear tests start from), for a study of the
+answers they give at a fraction of the cost: a job's seed depends on the campaign's seed, its
+set's name and its index only, so the kept jobs are the same jobs as in BASE. The variant is then
+named BASE-SETS-KNOB-LEVEL, SETS being the --sets label (--label, default the first set's name)."""
 import argparse
 import copy
 import json
@@ -59,6 +64,20 @@ def apply(campaign, knob, level):
                     relax[key] = int(level) if knob == "relax_cap" else level
 
 
+def keep_sets(campaign, names, path):
+    """Keeps the named sets and every set a kept set's "from" names; exits on an unknown name."""
+    known = {s["name"] for s in campaign["sets"]}
+    unknown = [n for n in names if n not in known]
+    if unknown:
+        sys.exit(f"{path}: --sets names {', '.join(unknown)}, not a set of this campaign "
+                 f"(sets: {', '.join(sorted(known))})")
+    wanted = set(names)
+    for s in campaign["sets"]:
+        if s["name"] in wanted and "from" in s:
+            wanted.add(s["from"]["set"])
+    campaign["sets"] = [s for s in campaign["sets"] if s["name"] in wanted]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -66,16 +85,24 @@ def main():
     parser.add_argument("knob", choices=KNOBS)
     parser.add_argument("levels", type=float, nargs="+")
     parser.add_argument("--out", type=pathlib.Path)
+    parser.add_argument("--sets", help="comma-separated set names to keep")
+    parser.add_argument("--label", help="the name of the kept sets in the variant's name")
     args = parser.parse_args()
     base = json.loads(args.base.read_text())
+    prefix = base["name"]
+    if args.sets:
+        names = args.sets.split(",")
+        keep_sets(base, names, args.base)
+        prefix = f"{base['name']}-{args.label or names[0]}"
     out = args.out or args.base.parent
     out.mkdir(parents=True, exist_ok=True)
     for level in args.levels:
         variant = copy.deepcopy(base)
         apply(variant, args.knob, level)
         label = f"{level:g}"
-        variant["name"] = f"{base['name']}-{args.knob}-{label}"
-        variant["description"] = (f"{base['name']} with {args.knob} = {label} "
+        variant["name"] = f"{prefix}-{args.knob}-{label}"
+        kept = f" (only the sets {', '.join(x['name'] for x in base['sets'])})" if args.sets else ""
+        variant["description"] = (f"{base['name']}{kept} with {args.knob} = {label} "
                                   f"(accuracy-cost study, docs/studies/accuracy-cost.md); "
                                   f"otherwise as {args.base.name}: " + base.get("description", ""))
         path = out / f"{variant['name']}.json"

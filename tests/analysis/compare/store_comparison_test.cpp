@@ -22,7 +22,8 @@ AnalysedStore store(const std::string& name, double phi_j_0, double phi_j_1, dou
                              compression("compression", 1, phi_j_1, true, 0.58)};
   s.analysis.phi_jm.phi_jm = phi_j_0;
   s.analysis.phi_jm.standard_error = 0.001;
-  s.cost.core_seconds = s.cost.worker_seconds = seconds;
+  s.cost_by_set["compression"].core_seconds = s.cost_by_set["compression"].worker_seconds =
+      seconds;
   s.seed = 2021;
   return s;
 }
@@ -129,6 +130,46 @@ TEST(StoreComparison, CostOfTheDoneJobs) {
   EXPECT_EQ(store_cost(jobs, 2e6).core_seconds, 3.0);
   EXPECT_THROW(store_cost(jobs, 0.0), std::invalid_argument);
   EXPECT_THROW(store_cost(jobs, INFINITY), std::invalid_argument);
+}
+
+TEST(StoreComparison, AVariantOfSomeSetsIsPricedAgainstTheSameSetsOfTheReference) {
+  // The reference also ran shear tests (30 s); the candidate kept the compression set only.
+  AnalysedStore reference = store("laptop", 0.5746, 0.5901, 100.0);
+  reference.cost_by_set["shear"].core_seconds = reference.cost_by_set["shear"].worker_seconds =
+      30.0;
+  const AnalysedStore subset = store("laptop-compression-relax_cap-1e5", 0.5740, 0.5890, 40.0);
+  const Comparison c = compare_stores({reference, subset}, std::nullopt);
+  EXPECT_EQ(c.cost_sets, std::vector<std::string>{"compression"});
+  EXPECT_EQ(c.stores[0].cost.core_seconds, 100.0);
+  EXPECT_EQ(c.stores[1].cost.core_seconds, 40.0);
+  bool noted = false;
+  for (const auto& note : c.notes) {
+    noted = noted || (note.find("sets every store has (compression)") != std::string::npos &&
+                      note.find("also has shear") != std::string::npos);
+  }
+  EXPECT_TRUE(noted);
+}
+
+TEST(StoreComparison, CostBySetSumsToTheStoreCost) {
+  const auto job = [](const std::string& set, std::int64_t grains, campaign::JobStatus status) {
+    campaign::StoredJob j;
+    j.set = set;
+    j.grains = grains;
+    j.status = status;
+    j.wall_seconds = 1.0;
+    j.steps = 1000;
+    return j;
+  };
+  const std::vector<campaign::StoredJob> jobs = {
+      job("compression", 1000, campaign::JobStatus::done),
+      job("compression", 500, campaign::JobStatus::done),
+      job("shear", 800, campaign::JobStatus::pending)};
+  const auto by_set = store_cost_by_set(jobs, 1e6);
+  ASSERT_EQ(by_set.size(), 2u);  // the shear set has an entry though none of it is done
+  EXPECT_EQ(by_set.at("compression").particle_steps, 1.5e6);
+  EXPECT_EQ(by_set.at("compression").core_seconds, 1.5);
+  EXPECT_EQ(by_set.at("shear").particle_steps, 0.0);
+  EXPECT_EQ(store_cost(jobs, 1e6).core_seconds, 1.5);
 }
 
 }  // namespace
