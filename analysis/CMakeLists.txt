@@ -16,6 +16,7 @@ add_library(jam_analysis
   export/exported_grains.cpp
   export/vtu_file.cpp
   export/lammps_dump.cpp
+  export/lammps_data.cpp
 )
 add_library(jam::analysis ALIAS jam_analysis)
 target_include_directories(jam_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,7 +26,8 @@ target_link_libraries(jam_analysis PUBLIC Eigen3::Eigen jam::core)
 add_library(jam_analysis_report
   report/campaign_analysis.cpp
   report/report_files.cpp
-  report/figures.cpp)
+  report/figures.cpp
+  report/output_manifest.cpp)
 add_library(jam::analysis_report ALIAS jam_analysis_report)
 target_include_directories(jam_analysis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_analysis_report PUBLIC jam::analysis jam::campaign)

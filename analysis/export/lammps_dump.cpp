@@ -21,7 +21,7 @@ void write_lammps_dump(const std::string& path, const core::State& state) {
     }
     out << "ITEM: ATOMS id type x y z radius vx vy vz omegax omegay omegaz c_coordination\n";
     for (Eigen::Index i = 0; i < grains.position.cols(); ++i) {
-      out << state.id[static_cast<std::size_t>(i)] << " 1";
+      out << state.id[static_cast<std::size_t>(i)] + 1 << " 1";  // LAMMPS ids start at 1
       for (int a = 0; a < 3; ++a) {
         out << ' ' << grains.position(a, i);
       }

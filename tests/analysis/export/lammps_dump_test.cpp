@@ -61,7 +61,7 @@ TEST(export_lammps_dump, HeaderBoxAndGrainsReadBackExactly) {
     atom >> id >> type >> x[0] >> x[1] >> x[2] >> radius >> v[0] >> v[1] >> v[2] >> w[0] >> w[1] >>
         w[2] >> coordination;
     ASSERT_TRUE(atom.eof() && !atom.fail()) << line;
-    EXPECT_EQ(id, s.id[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(id, s.id[static_cast<std::size_t>(i)] + 1);  // LAMMPS ids start at 1
     EXPECT_EQ(type, 1);
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(x[a], cell.wrap(s.position(a, i), a));
