@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "store/h5md_particles.hpp"
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
 
@@ -63,13 +64,7 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   write_string_dataset(root, "/campaign", plan.canonical);
 
   // H5MD 1.1 root metadata, so that each /particles/<name> group is an H5MD particles group.
-  const Handle h5md = open_group(root, "/h5md", true);
-  write_attribute(h5md.get(), "version", std::vector<std::int64_t>{1, 1});
-  const Handle author = open_group(root, "/h5md/author", true);
-  write_attribute(author.get(), "name", std::string("jamcampaign"));
-  const Handle creator = open_group(root, "/h5md/creator", true);
-  write_attribute(creator.get(), "name", std::string("jamcampaign"));
-  write_attribute(creator.get(), "version", std::string("0.1.0"));
+  write_h5md_metadata(root);
   open_group(root, "/particles", true);
 
   write_table(root, entries);
@@ -273,34 +268,11 @@ void Store::write_done(const PlannedJob& job, const core::JobResult& result,
     add_unit(state_group.get(), "particles/mass", "kg");
     add_unit(state_group.get(), "neighbors/tangential_spring", "N");
 
-    // The H5MD view: a particles group whose elements are hard links to the same datasets.
+    // The H5MD view, for H5MD readers (MDAnalysis, h5py): one frame, lengths in nm.
     const std::string particles = particles_group_path(job.set, set_index, specimen.name);
-    const Handle h5md = open_group(root, particles, true);
+    write_h5md_particles(root, particles, state);
+    const Handle h5md = open_group(root, particles, false);
     write_attribute(h5md.get(), "job", path);
-    const Handle box = open_group(root, particles + "/box", true);
-    write_attribute(box.get(), "dimension", std::int64_t{3});
-    write_attribute(box.get(), "boundary",
-                    std::vector<std::string>{"periodic", "periodic", "periodic"});
-    Eigen::Vector3d edges;
-    for (int a = 0; a < 3; ++a) {
-      edges[a] = state.reference_lengths[a] * std::exp(-state.strain[a]);
-    }
-    Handle edge_set =
-        write_dataset(root, particles + "/box/edges", H5T_NATIVE_DOUBLE, 3, 0, edges.data());
-    write_attribute(edge_set.get(), "unit", std::string("m"));
-    for (const auto& [from, to] :
-         std::vector<std::pair<std::string, std::string>>{{"position", "position"},
-                                                          {"velocity", "velocity"},
-                                                          {"spin", "spin"},
-                                                          {"radius", "radius"},
-                                                          {"mass", "mass"},
-                                                          {"id", "id"}}) {
-      const std::string target = at + "/particles/" + from;
-      if (H5Lcreate_hard(root, target.c_str(), root, (particles + "/" + to).c_str(), H5P_DEFAULT,
-                         H5P_DEFAULT) < 0) {
-        throw StoreError(path_ + ": cannot link " + particles + "/" + to);
-      }
-    }
   }
   flush();
 

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cell/periodic_cell.hpp"
 #include "protocol/job_runner.hpp"
 #include "store/store_reader.hpp"
 
@@ -104,19 +105,49 @@ TEST_F(StoreTest, SpecimenIsAnH5mdParticlesGroup) {
   const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
   EXPECT_TRUE(link_exists(file.get(), "/h5md/author"));
   EXPECT_TRUE(link_exists(file.get(), "/h5md/creator"));
+  EXPECT_TRUE(link_exists(file.get(), "/h5md/modules/units"));
   const std::string particles = "/particles/dense.00000.dense";
-  for (const char* element :
-       {"position", "velocity", "spin", "radius", "mass", "id", "box/edges"}) {
+  for (const char* element : {"position/value", "position/step", "position/time", "velocity/value",
+                              "velocity/step", "box/edges/value", "spin", "radius", "mass", "id"}) {
     EXPECT_TRUE(link_exists(file.get(), particles + "/" + element)) << element;
   }
-  const auto [n, three] = dataset_shape(file.get(), particles + "/position");
-  EXPECT_EQ(n, static_cast<std::uint64_t>(result_->specimens.front().state.position.cols()));
-  EXPECT_EQ(three, 3u);
+  const core::State& saved = result_->specimens.front().state;
+  const auto n = static_cast<hsize_t>(saved.position.cols());
+  // position/value: one frame [1][N][3] in nm, the centres wrapped into the cell.
+  const Handle position(H5Dopen2(file.get(), (particles + "/position/value").c_str(), H5P_DEFAULT),
+                        H5Dclose, "position");
+  const Handle space(H5Dget_space(position.get()), H5Sclose, "space");
+  hsize_t dims[3] = {};
+  ASSERT_EQ(H5Sget_simple_extent_ndims(space.get()), 3);
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  EXPECT_EQ(dims[0], 1u);
+  EXPECT_EQ(dims[1], n);
+  EXPECT_EQ(dims[2], 3u);
+  Eigen::Matrix3Xd value(3, saved.position.cols());
+  read_dataset(file.get(), particles + "/position/value", H5T_NATIVE_DOUBLE, value.data());
+  const core::PeriodicCell cell(saved.reference_lengths, saved.strain);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(value(a, 0), cell.wrap(saved.position(a, 0), a) * 1e9);
+  }
+  double edges[9] = {};
+  read_dataset(file.get(), particles + "/box/edges/value", H5T_NATIVE_DOUBLE, edges);
+  EXPECT_EQ(edges[0], cell.lengths()[0] * 1e9);
+  EXPECT_EQ(edges[4], cell.lengths()[1] * 1e9);
+  EXPECT_EQ(edges[8], cell.lengths()[2] * 1e9);
+  EXPECT_EQ(edges[1], 0.0);
   const Handle box = open_group(file.get(), particles + "/box", false);
   EXPECT_EQ(read_integer_attribute(box.get(), "dimension"), 3);
-  const Handle position(H5Dopen2(file.get(), (particles + "/position").c_str(), H5P_DEFAULT),
-                        H5Dclose, "position");
-  EXPECT_EQ(read_string_attribute(position.get(), "unit"), "m");
+  // The unit is a variable-length string (h5py reads it as str, which MDAnalysis needs).
+  const Handle unit(H5Aopen(position.get(), "unit", H5P_DEFAULT), H5Aclose, "unit");
+  const Handle type(H5Aget_type(unit.get()), H5Tclose, "unit type");
+  EXPECT_GT(H5Tis_variable_str(type.get()), 0);
+  char* text = nullptr;
+  const Handle memory(H5Tcopy(H5T_C_S1), H5Tclose, "string");
+  H5Tset_size(memory.get(), H5T_VARIABLE);
+  H5Tset_cset(memory.get(), H5T_CSET_UTF8);
+  ASSERT_GE(H5Aread(unit.get(), memory.get(), &text), 0);
+  EXPECT_STREQ(text, "nm");
+  H5free_memory(text);
 }
 
 TEST_F(StoreTest, ReopenedStoreKnowsFinishedAndFailedJobs) {
