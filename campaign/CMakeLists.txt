@@ -1,5 +1,7 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
-add_library(jam_job job/job_json.cpp job/json_file.cpp plan/content_hash.cpp)
+# run/interrupts.cpp (signals to a stop request, no MPI) serves jamjob as well as the campaign.
+add_library(jam_job job/job_json.cpp job/json_file.cpp job/starting_specimen.cpp
+            plan/content_hash.cpp run/interrupts.cpp)
 add_library(jam::job ALIAS jam_job)
 target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)
@@ -15,6 +17,7 @@ add_library(jam_campaign
   plan/plan_summary.cpp
   store/hdf5_handle.cpp
   store/hdf5_fields.cpp
+  store/h5md_particles.cpp
   store/row_datasets.cpp
   store/store_layout.cpp
   store/store_identity.cpp
@@ -24,7 +27,6 @@ add_library(jam_campaign
   run/set_aside.cpp
   run/store_lock.cpp
   run/store_path.cpp
-  run/interrupts.cpp
   run/job_execution.cpp
   run/scheduler.cpp
   run/campaign_run.cpp)

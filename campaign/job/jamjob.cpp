@@ -2,7 +2,9 @@
 /// jamjob: runs one specimen job from its JSON description (for debugging, or one specimen).
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -11,9 +13,12 @@
 
 #include "io/state_file.hpp"
 #include "job/job_json.hpp"
+#include "job/starting_specimen.hpp"
 #include "plan/content_hash.hpp"
 #include "protocol/job_runner.hpp"
 #include "protocol/job_state_file.hpp"
+#include "run/interrupts.hpp"
+#include "version/build_info.hpp"
 
 namespace {
 
@@ -42,22 +47,71 @@ std::string file_hash(const std::string& path) {
   return jam::campaign::content_hash(bytes);
 }
 
+// The JSON name of a stage, in the order of core::Stage's alternatives.
+const char* stage_name(const jam::core::Stage& stage) {
+  static constexpr const char* names[] = {"insert",    "relax", "set_friction",
+                                          "isotropic", "shear", "save"};
+  static_assert(std::size(names) == std::variant_size_v<jam::core::Stage>);
+  return names[stage.index()];
+}
+
+// One progress line: the stage, the steps, and the last recorded φ, p', Z.
+void print_progress(const jam::core::Job& job, const jam::core::JobRunner& runner, double seconds) {
+  const jam::core::JobResult& result = runner.result();
+  const std::size_t stage = std::min(result.outcomes.size(), job.stages.size() - 1);
+  char line[256];
+  std::snprintf(line, sizeof line, "jamjob: stage %zu of %zu (%s), %lld steps done in %.0f s",
+                stage + 1, job.stages.size(), stage_name(job.stages[stage]),
+                static_cast<long long>(runner.simulation() ? runner.simulation()->step_count() : 0),
+                seconds);
+  std::cout << line;
+  if (!result.rows.empty()) {
+    const jam::core::Row& r = result.rows.back();
+    std::snprintf(line, sizeof line, "; last row: phi %.4f, p' %.3g, q' %.3g, Z %.2f",
+                  r.solid_fraction, r.pressure, r.deviatoric, r.coordination);
+    std::cout << line;
+  }
+  std::cout << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  jam::campaign::catch_interrupts();
   CLI::App app{"jamjob: run one specimen job (JSON) and write its rows, specimens and summary"};
+  app.set_version_flag("--version", jam::core::version_text("jamjob"));
+  app.footer(
+      "Exit status: 0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
+      "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
+      "SIGTERM or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
+      "error: CLI11's code for it (non-zero, e.g. 106 for a missing job file).");
   std::string job_path, start_path, out_dir = "jamjob-out", checkpoint_path;
   std::int64_t checkpoint_every = 1'000'000;
+  double status_seconds = 30.0;
   app.add_option("job", job_path, "job description (JSON)")->required();
-  app.add_option("--start", start_path, "start from a saved specimen (.jamstate)")
+  app.add_option("--start", start_path,
+                 "start from a specimen: a saved state (.jamstate), a packing text file (the "
+                 "format of bench/packings/: \"N L\" then N lines \"x y z\" [m]) or a LAMMPS "
+                 "data file (atom_style sphere, units si)")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (rows.csv, summary.json, NAME.jamstate)");
+  app.add_option("--out", out_dir, "output folder (rows.csv, summary.json, NAME.jamstate)")
+      ->capture_default_str();
   app.add_option("--checkpoint", checkpoint_path,
                  "job-state file: resumed from when it exists, rewritten every --checkpoint-every "
-                 "steps (the same command continues a killed job bit for bit)");
+                 "steps and at an interrupt (the same command continues a killed job bit for "
+                 "bit); default: OUT/checkpoint.jobstate, written only at an interrupt and "
+                 "removed when the job ends");
   app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--status-seconds", status_seconds, "wall time between progress lines [s]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  const bool implicit_checkpoint = checkpoint_path.empty();
+  if (implicit_checkpoint) {
+    checkpoint_path = (std::filesystem::path(out_dir) / "checkpoint.jobstate").string();
+  }
 
   // Everything that can be refused is refused here, before anything is written.
   jam::core::Job job;
@@ -75,13 +129,13 @@ int main(int argc, char** argv) {
     const nlohmann::json description = jam::campaign::read_job_description(job_path);
     job = jam::campaign::parse_job(description, job_path);
     if (!start_path.empty()) {
-      start = jam::core::read_state_file(start_path);
+      start = jam::campaign::read_starting_specimen(start_path, job);
     }
     identity = jam::campaign::content_hash(nlohmann::json{
         {"job", description}, {"start", start_path.empty() ? "" : file_hash(start_path)}}
                                                .dump());
     runner.emplace(job, start);  // refuses a stage list that cannot run
-    if (!checkpoint_path.empty() && std::filesystem::exists(checkpoint_path)) {
+    if (std::filesystem::exists(checkpoint_path)) {
       jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);
       if (!state.job_identity.empty() && state.job_identity != identity) {
         throw std::invalid_argument(checkpoint_path + ": the checkpoint of another job (job " +
@@ -91,6 +145,7 @@ int main(int argc, char** argv) {
       }
       runner.emplace(job, state);
       summary["resumed_from"] = checkpoint_path;
+      std::cout << "jamjob: resumed from " << checkpoint_path << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "jamjob: " << e.what() << "\n";
@@ -99,20 +154,50 @@ int main(int argc, char** argv) {
 
   summary["job"] = job_path;
   const auto begin = std::chrono::steady_clock::now();
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   int status = 0;
   const auto checkpoint = [&] {
     jam::core::JobState state = runner->save();
     state.job_identity = identity;
+    const auto folder = std::filesystem::path(checkpoint_path).parent_path();
+    if (!folder.empty()) {
+      std::filesystem::create_directories(folder);
+    }
     jam::core::write_job_state_file(checkpoint_path, std::move(state));
   };
   try {
-    if (checkpoint_path.empty()) {
-      runner->run_to_end();
-    } else {
-      while (!runner->run(checkpoint_every)) {
-        checkpoint();
+    auto last_status = begin;
+    std::size_t stages_reported = runner->result().outcomes.size();
+    std::int64_t since_checkpoint = 0;
+    constexpr std::int64_t chunk = 1000;  // steps between looks at the clock and the signals
+    bool finished = runner->finished();
+    while (!finished) {
+      const std::int64_t budget =
+          implicit_checkpoint ? chunk : std::min(chunk, checkpoint_every - since_checkpoint);
+      const std::int64_t before = runner->simulation() ? runner->simulation()->step_count() : 0;
+      finished = runner->run(budget);
+      since_checkpoint += (runner->simulation() ? runner->simulation()->step_count() : 0) - before;
+      for (; stages_reported < runner->result().outcomes.size(); ++stages_reported) {
+        const auto& o = runner->result().outcomes[stages_reported];
+        std::cout << "jamjob: stage " << stages_reported + 1 << " (" << o.stage << ") " << o.outcome
+                  << " after " << o.steps << " steps" << std::endl;
       }
-      checkpoint();
+      if (!finished && jam::campaign::interrupt_requested()) {
+        checkpoint();
+        std::cerr << "jamjob: interrupted; checkpoint in " << checkpoint_path
+                  << ": run the same command to resume" << std::endl;
+        return 3;
+      }
+      if (!implicit_checkpoint && (finished || since_checkpoint >= checkpoint_every)) {
+        checkpoint();
+        since_checkpoint = 0;
+      }
+      if (!finished && seconds_since(last_status) >= status_seconds) {
+        print_progress(job, *runner, seconds_since(begin));
+        last_status = std::chrono::steady_clock::now();
+      }
     }
     summary["status"] = "done";
   } catch (const std::exception& e) {
@@ -121,8 +206,10 @@ int main(int argc, char** argv) {
     std::cerr << "jamjob: " << e.what() << "\n";
     status = 1;
   }
-  summary["wall_seconds"] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (implicit_checkpoint) {
+    std::filesystem::remove(checkpoint_path);
+  }
+  summary["wall_seconds"] = seconds_since(begin);
 
   std::filesystem::create_directories(out_dir);
   const jam::core::JobResult& result = runner->result();

@@ -8,6 +8,11 @@ add_test(NAME campaign.jamjob_refuses_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/job/jamjob_test.sh $<TARGET_FILE:jamjob>)
 set_tests_properties(campaign.jamjob_refuses_bad_input PROPERTIES TIMEOUT 120)
 
+# jamjob starts from packings made elsewhere, prints progress, checkpoints at SIGTERM.
+add_test(NAME campaign.jamjob_starts_reports_and_stops
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/job/jamjob_start_test.sh $<TARGET_FILE:jamjob>)
+set_tests_properties(campaign.jamjob_starts_reports_and_stops PROPERTIES TIMEOUT 180)
+
 foreach(area plan store run)
   file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
   add_executable(test_campaign_${area} ${area_tests})
