@@ -40,6 +40,7 @@ string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELWITHDEBINFO "${CMAKE_CXX_FLAGS_REL
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+set(MPI_DETERMINE_LIBRARY_VERSION TRUE)  # the library named by --version
 find_package(MPI REQUIRED COMPONENTS CXX)
 set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -51,6 +52,7 @@ add_subdirectory(core)
 add_subdirectory(campaign)
 add_subdirectory(analysis)
 add_subdirectory(bench)
+include(cmake/install.cmake)
 
 if(JAM_BUILD_TESTS)
   enable_testing()

@@ -10,9 +10,16 @@
 
 #include "io/packing_file.hpp"
 #include "system/simulation.hpp"
+#include "version/build_info.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"jambench: particle-steps per second of the jamcampaign core on a packing"};
+  app.set_version_flag("--version", jam::core::version_text("jambench"));
+  app.footer(
+      "Exit status: 0 measured (one JSON line); 1 a packing that does not read or a run that "
+      "fails; a command-line error: CLI11's code for it (non-zero, e.g. 106 for a missing "
+      "--steps).");
+  app.option_defaults()->always_capture_default();
   std::string packing_path;
   std::int64_t steps = 0;
   double dt = 2e-8;

@@ -14,6 +14,7 @@
 #include "run/interrupts.hpp"
 #include "run/store_path.hpp"
 #include "store/store.hpp"
+#include "version/build_info.hpp"
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
@@ -28,6 +29,11 @@ int main(int argc, char** argv) {
   };
 
   CLI::App app{"jamcampaign: run (or resume) a DEM campaign into one HDF5 store"};
+  app.set_version_flag("--version", jam::core::version_text("jamcampaign"));
+  app.footer(
+      "Exit status: 0 complete; 1 complete with failed jobs; 2 bad input (nothing written; a "
+      "command-line error too); 3 interrupted by SIGTERM, SIGUSR1 or SIGINT (every running job "
+      "checkpointed: run the same command to resume); 4 another error.");
   std::string campaign_path;
   jam::campaign::RunOptions options;
   bool dry_run = false;
@@ -37,7 +43,8 @@ int main(int argc, char** argv) {
                  "store file (default: <campaign name>.h5 in the current folder)");
   app.add_flag("--dry-run", dry_run, "list the expanded jobs and the cost estimate; run nothing");
   app.add_option("--format", format, "how the plan is printed: text, or json (one object)")
-      ->check(CLI::IsMember({"text", "json"}));
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
   // A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
   const CLI::Validator finite_positive(
       [](const std::string& text) {
@@ -49,9 +56,11 @@ int main(int argc, char** argv) {
       "POSITIVE");
   app.add_option("--checkpoint-seconds", options.checkpoint_seconds,
                  "wall time between a running job's checkpoints [s]")
-      ->check(finite_positive);
+      ->check(finite_positive)
+      ->capture_default_str();
   app.add_option("--status-seconds", options.status_seconds, "wall time between status lines [s]")
-      ->check(finite_positive);
+      ->check(finite_positive)
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
