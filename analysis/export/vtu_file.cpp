@@ -2,9 +2,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <cstring>
 #include <ostream>
 #include <vector>
 
+#include "cell/periodic_cell.hpp"
 #include "export/atomic_text_file.hpp"
 #include "export/exported_grains.hpp"
 
@@ -12,26 +14,45 @@ namespace jam::analysis {
 
 namespace {
 
-// One DataArray of count tuples of components values each, stored contiguously (an Eigen 3×N
-// matrix is x y z per grain); tuples of field data carry their count.
-template <class Value>
-void data_array(std::ostream& out, const char* type, const char* name, const Value* values,
-                Eigen::Index count, int components, bool field_data) {
-  out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
-      << components << "\"";
-  if (field_data) {
-    out << " NumberOfTuples=\"" << count << "\"";
-  }
-  out << " format=\"ascii\">\n";
-  for (Eigen::Index t = 0; t < count; ++t) {
-    out << "         ";
-    for (int c = 0; c < components; ++c) {
-      out << ' ' << values[t * components + c];
+// The arrays of a .vtu in appended form: each DataArray tag gives its offset into one raw block
+// that follows the XML, where each array is its byte count (UInt64) then its bytes.
+class AppendedArrays {
+ public:
+  // A DataArray tag for count tuples of components values each, stored contiguously; tuples of
+  // field data carry their count.
+  template <class Value>
+  void add(std::ostream& out, const char* type, const char* name, const Value* values,
+           Eigen::Index count, int components, bool field_data) {
+    out << "        <DataArray type=\"" << type << "\" Name=\"" << name
+        << "\" NumberOfComponents=\"" << components << "\"";
+    if (field_data) {
+      out << " NumberOfTuples=\"" << count << "\"";
     }
-    out << '\n';
+    out << " format=\"appended\" offset=\"" << block_.size() << "\"/>\n";
+    const std::uint64_t bytes = static_cast<std::uint64_t>(count) * components * sizeof(Value);
+    append(&bytes, sizeof bytes);
+    append(values, bytes);
   }
-  out << "        </DataArray>\n";
-}
+  // The AppendedData element, after the last tag.
+  void write(std::ostream& out) const {
+    out << "  <AppendedData encoding=\"raw\">\n   _";
+    out.write(block_.data(), static_cast<std::streamsize>(block_.size()));
+    out << "\n  </AppendedData>\n";
+  }
+
+ private:
+  void append(const void* data, std::uint64_t bytes) {
+    const auto* first = static_cast<const char*>(data);
+    block_.insert(block_.end(), first, first + bytes);
+  }
+  std::vector<char> block_;
+};
+
+const char* vtk_header =
+    "<?xml version=\"1.0\"?>\n"
+    "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+    "header_type=\"UInt64\">\n"
+    "  <UnstructuredGrid>\n";
 
 }  // namespace
 
@@ -43,37 +64,73 @@ void write_vtu(const std::string& path, const core::State& state) {
     connectivity[i] = static_cast<std::int64_t>(i);
     offsets[i] = static_cast<std::int64_t>(i) + 1;
   }
-  const std::vector<int> vertex_types(connectivity.size(), 1);  // VTK_VERTEX
+  const std::vector<std::uint8_t> vertex_types(connectivity.size(), 1);  // VTK_VERTEX
   const double time = state.time;
 
   write_text_file_atomically(path, [&](std::ostream& out) {
-    out << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-        << "  <UnstructuredGrid>\n"
-        << "    <FieldData>\n";
-    data_array(out, "Float64", "box", grains.lengths.data(), 1, 3, true);
-    data_array(out, "Float64", "strain", state.strain.data(), 1, 3, true);
-    data_array(out, "Float64", "TimeValue", &time, 1, 1, true);
+    AppendedArrays arrays;
+    out << vtk_header << "    <FieldData>\n";
+    arrays.add(out, "Float64", "box", grains.lengths.data(), 1, 3, true);
+    arrays.add(out, "Float64", "strain", state.strain.data(), 1, 3, true);
+    arrays.add(out, "Float64", "TimeValue", &time, 1, 1, true);
     out << "    </FieldData>\n"
         << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
         << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-    data_array(out, "Float64", "radius", state.radius.data(), n, 1, false);
-    data_array(out, "Float64", "velocity", state.velocity.data(), n, 3, false);
-    data_array(out, "Float64", "spin", state.spin.data(), n, 3, false);
-    data_array(out, "Int64", "id", state.id.data(), n, 1, false);
-    data_array(out, "Int32", "coordination", grains.coordination.data(), n, 1, false);
-    out << "      </PointData>\n"
+    arrays.add(out, "Float64", "radius", state.radius.data(), n, 1, false);
+    arrays.add(out, "Float64", "velocity", state.velocity.data(), n, 3, false);
+    arrays.add(out, "Float64", "spin", state.spin.data(), n, 3, false);
+    arrays.add(out, "Int64", "id", state.id.data(), n, 1, false);
+    arrays.add(out, "Int32", "coordination", grains.coordination.data(), n, 1, false);
+    out << "      </PointData>\n      <Points>\n";
+    arrays.add(out, "Float64", "position", grains.position.data(), n, 3, false);
+    out << "      </Points>\n      <Cells>\n";
+    arrays.add(out, "Int64", "connectivity", connectivity.data(), n, 1, false);
+    arrays.add(out, "Int64", "offsets", offsets.data(), n, 1, false);
+    arrays.add(out, "UInt8", "types", vertex_types.data(), n, 1, false);
+    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+    arrays.write(out);
+    out << "</VTKFile>\n";
+  });
+}
+
+void write_box_vtu(const std::string& path, const core::State& state) {
+  const Eigen::Vector3d lengths =
+      core::PeriodicCell(state.reference_lengths, state.strain).lengths();
+  // The corners in VTK_HEXAHEDRON order: the z = 0 face counter-clockwise, then z = L3.
+  Eigen::Matrix<double, 3, 8> corners;
+  const int x[8] = {0, 1, 1, 0, 0, 1, 1, 0}, y[8] = {0, 0, 1, 1, 0, 0, 1, 1};
+  for (int k = 0; k < 8; ++k) {
+    corners.col(k) << x[k] * lengths[0], y[k] * lengths[1], (k < 4 ? 0.0 : lengths[2]);
+  }
+  const std::int64_t connectivity[8] = {0, 1, 2, 3, 4, 5, 6, 7}, offsets[1] = {8};
+  const std::uint8_t types[1] = {12};  // VTK_HEXAHEDRON
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    AppendedArrays arrays;
+    out << vtk_header << "    <FieldData>\n";
+    arrays.add(out, "Float64", "box", lengths.data(), 1, 3, true);
+    out << "    </FieldData>\n    <Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n"
         << "      <Points>\n";
-    data_array(out, "Float64", "position", grains.position.data(), n, 3, false);
-    out << "      </Points>\n"
-        << "      <Cells>\n";
-    data_array(out, "Int64", "connectivity", connectivity.data(), n, 1, false);
-    data_array(out, "Int64", "offsets", offsets.data(), n, 1, false);
-    data_array(out, "UInt8", "types", vertex_types.data(), n, 1, false);
-    out << "      </Cells>\n"
-        << "    </Piece>\n"
-        << "  </UnstructuredGrid>\n"
-        << "</VTKFile>\n";
+    arrays.add(out, "Float64", "position", corners.data(), 8, 3, false);
+    out << "      </Points>\n      <Cells>\n";
+    arrays.add(out, "Int64", "connectivity", connectivity, 8, 1, false);
+    arrays.add(out, "Int64", "offsets", offsets, 1, 1, false);
+    arrays.add(out, "UInt8", "types", types, 1, 1, false);
+    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+    arrays.write(out);
+    out << "</VTKFile>\n";
+  });
+}
+
+void write_pvd(const std::string& path, const std::vector<CollectionEntry>& entries) {
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    out << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+        << "  <Collection>\n";
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      out << "    <DataSet timestep=\"0\" part=\"" << k << "\" name=\"" << entries[k].name
+          << "\" file=\"" << entries[k].file << "\"/>\n";
+    }
+    out << "  </Collection>\n</VTKFile>\n";
   });
 }
 

@@ -1,5 +1,6 @@
-// The .vtu export read back: grains, arrays and box of the hand-built specimen, atomic writing,
-// and ParaView's own reader when pvpython is installed.
+// The .vtu exports read back: grains, arrays and box of the hand-built specimen in appended
+// binary form, the cell as a hexahedron, the collection, atomic writing, and ParaView's own
+// readers when pvpython is installed.
 
 #include "export/vtu_file.hpp"
 
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -32,21 +34,22 @@ std::string attribute(const std::string& text, const std::string& marker, const 
   return element.substr(first, element.find('"', first) - first);
 }
 
-// Values of the DataArray of the given name, in file order.
+// Values of the DataArray of the given name: its offset into the raw appended block, where a
+// UInt64 byte count precedes the values.
 template <class Value>
 std::vector<Value> data_array(const std::string& text, const std::string& name) {
   const std::string marker = "Name=\"" + name + "\"";
   const std::size_t at = text.find(marker);
   EXPECT_NE(at, std::string::npos) << name;
   EXPECT_EQ(text.find(marker, at + 1), std::string::npos) << name << " twice";
-  const std::size_t first = text.find('>', at) + 1;
-  std::istringstream values(text.substr(first, text.find("</DataArray>", first) - first));
-  std::vector<Value> out;
-  Value v{};
-  while (values >> v) {
-    out.push_back(v);
-  }
-  EXPECT_TRUE(values.eof()) << name << ": a value did not parse";
+  EXPECT_EQ(attribute(text, marker, "format"), "appended") << name;
+  const std::size_t offset = std::stoul(attribute(text, marker, "offset"));
+  const std::size_t block = text.find('_', text.find("<AppendedData encoding=\"raw\">")) + 1;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, text.data() + block + offset, sizeof bytes);
+  EXPECT_EQ(bytes % sizeof(Value), 0u) << name;
+  std::vector<Value> out(bytes / sizeof(Value));
+  std::memcpy(out.data(), text.data() + block + offset + sizeof bytes, bytes);
   return out;
 }
 
@@ -60,6 +63,7 @@ TEST(export_vtu_file, GrainsArraysAndBoxReadBackExactly) {
   const std::string text = test::read_text(path);
 
   EXPECT_EQ(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\"", 0), 0u);
+  EXPECT_EQ(attribute(text, "<VTKFile", "header_type"), "UInt64");
   EXPECT_EQ(attribute(text, "<Piece", "NumberOfPoints"), "8");
   EXPECT_EQ(attribute(text, "<Piece", "NumberOfCells"), "8");
   EXPECT_EQ(data_array<double>(text, "box"),
@@ -97,7 +101,8 @@ TEST(export_vtu_file, GrainsArraysAndBoxReadBackExactly) {
             (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6, 7}));
   EXPECT_EQ(data_array<std::int64_t>(text, "offsets"),
             (std::vector<std::int64_t>{1, 2, 3, 4, 5, 6, 7, 8}));
-  EXPECT_EQ(data_array<int>(text, "types"), std::vector<int>(8, 1));  // VTK_VERTEX
+  EXPECT_EQ(data_array<std::uint8_t>(text, "types"),
+            std::vector<std::uint8_t>(8, 1));  // VTK_VERTEX
 }
 
 TEST(export_vtu_file, AnExistingFileIsReplacedAndAnUnwritablePathIsNamed) {
@@ -117,39 +122,82 @@ TEST(export_vtu_file, AnExistingFileIsReplacedAndAnUnwritablePathIsNamed) {
   EXPECT_EQ(folder.entries(), std::vector<std::string>{"specimen.vtu"});
 }
 
-TEST(export_vtu_file, ParaViewsReaderOpensTheFile) {
+TEST(export_vtu_file, TheBoxIsOneHexahedronOnTheCellsCorners) {
+  const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
+  test::ScratchFolder folder("vtu_box");
+  const std::string path = folder.file("specimen.box.vtu");
+  write_box_vtu(path, specimen.state);
+  const std::string text = test::read_text(path);
+  EXPECT_EQ(attribute(text, "<Piece", "NumberOfPoints"), "8");
+  EXPECT_EQ(attribute(text, "<Piece", "NumberOfCells"), "1");
+  EXPECT_EQ(data_array<std::uint8_t>(text, "types"), std::vector<std::uint8_t>{12});
+  const auto corners = data_array<double>(text, "position");
+  ASSERT_EQ(corners.size(), 24u);
+  for (int a = 0; a < 3; ++a) {  // each coordinate is 0 or L_a, four corners each
+    int low = 0, high = 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const double x = corners[3 * k + static_cast<std::size_t>(a)];
+      low += x == 0.0;
+      high += x == specimen.lengths[a];
+    }
+    EXPECT_EQ(low, 4);
+    EXPECT_EQ(high, 4);
+  }
+}
+
+TEST(export_vtu_file, TheCollectionNamesEveryPart) {
+  test::ScratchFolder folder("vtu_pvd");
+  const std::string path = folder.file("specimens.pvd");
+  write_pvd(path, {{"a.vtu", "a"}, {"a.box.vtu", "a box"}});
+  const std::string text = test::read_text(path);
+  EXPECT_NE(text.find("<VTKFile type=\"Collection\""), std::string::npos);
+  EXPECT_NE(text.find("part=\"0\" name=\"a\" file=\"a.vtu\""), std::string::npos) << text;
+  EXPECT_NE(text.find("part=\"1\" name=\"a box\" file=\"a.box.vtu\""), std::string::npos) << text;
+}
+
+// ParaView's own readers (pvpython, Debian's python3-paraview; scripts/test installs it): the
+// grains with their arrays, the box's bounds and the collection of both. ParaView computes
+// bounds in single precision: they are compared with a tolerance of 1e-6 of the side.
+TEST(export_vtu_file, ParaViewsReadersOpenTheFiles) {
   if (std::system("command -v pvpython > /dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "pvpython not installed (apt-get install paraview); ParaView reader check "
-                    "skipped";
+    GTEST_SKIP() << "pvpython not installed (apt-get install python3-paraview, as scripts/test "
+                    "does); ParaView reader check skipped";
   }
   const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
   test::ScratchFolder folder("vtu_paraview");
-  const std::string path = folder.file("specimen.vtu");
-  write_vtu(path, specimen.state);
-  // The reader, its arrays, and the box recipe of vtu_file.hpp.
+  write_vtu(folder.file("specimen.vtu"), specimen.state);
+  write_box_vtu(folder.file("specimen.box.vtu"), specimen.state);
+  write_pvd(folder.file("specimens.pvd"),
+            {{"specimen.vtu", "specimen"}, {"specimen.box.vtu", "specimen box"}});
   const std::string script = folder.file("check.py");
   std::ofstream(script) << R"(import sys
-from paraview.simple import Box, XMLUnstructuredGridReader
+from paraview.simple import XMLUnstructuredGridReader, PVDReader
 from paraview import servermanager
-grains = XMLUnstructuredGridReader(FileName=[sys.argv[1]])
+folder, n, L = sys.argv[1], int(sys.argv[2]), [float(x) for x in sys.argv[3:6]]
+grains = XMLUnstructuredGridReader(FileName=[folder + '/specimen.vtu'])
 grains.UpdatePipeline()
-points = grains.GetDataInformation().GetNumberOfPoints()
-arrays = grains.PointData.keys()
-box = servermanager.Fetch(grains).GetFieldData().GetArray('box')
-L = [box.GetComponent(0, a) for a in range(3)]
-outline = Box(XLength=L[0], YLength=L[1], ZLength=L[2], Center=[x / 2 for x in L])
-outline.UpdatePipeline()
-bounds = outline.GetDataInformation().GetBounds()
+data = servermanager.Fetch(grains)
+radius = data.GetPointData().GetArray('radius')
+ok = (data.GetNumberOfPoints() == n and radius is not None
+      and data.GetPointData().GetArray('coordination') is not None
+      and abs(radius.GetValue(0) - 1e-4) <= 1e-19)
+box = XMLUnstructuredGridReader(FileName=[folder + '/specimen.box.vtu'])
+box.UpdatePipeline()
+bounds = box.GetDataInformation().GetBounds()
 expected = [0.0, L[0], 0.0, L[1], 0.0, L[2]]
-print(points, arrays, L, bounds)
-ok = (points == int(sys.argv[2]) and 'radius' in arrays and 'coordination' in arrays
-      and abs(L[2] - float(sys.argv[3])) <= 1e-18
-      and all(abs(b - e) <= 1e-15 for b, e in zip(bounds, expected)))
+ok = ok and all(abs(b - e) <= 1e-6 * max(L) for b, e in zip(bounds, expected))
+both = PVDReader(FileName=folder + '/specimens.pvd')
+both.UpdatePipeline()
+blocks = servermanager.Fetch(both).GetNumberOfBlocks()
+points = both.GetDataInformation().GetNumberOfPoints()
+print('points', data.GetNumberOfPoints(), 'bounds', bounds, 'blocks', blocks, 'all', points)
+ok = ok and blocks == 2 and points == n + 8
 sys.exit(0 if ok else 1)
 )";
   std::ostringstream command;
   command.precision(17);
-  command << "pvpython '" << script << "' '" << path << "' 8 " << specimen.lengths[2];
+  command << "pvpython '" << script << "' '" << folder.file("") << "' 8 " << specimen.lengths[0]
+          << ' ' << specimen.lengths[1] << ' ' << specimen.lengths[2];
   EXPECT_EQ(std::system(command.str().c_str()), 0) << command.str();
 }
 
