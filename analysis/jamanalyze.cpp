@@ -16,17 +16,24 @@
 #include "compare/compare_figure.hpp"
 #include "compare/compare_files.hpp"
 #include "compare/store_comparison.hpp"
+#include "export/lammps_data.hpp"
 #include "export/lammps_dump.hpp"
 #include "export/vtu_file.hpp"
 #include "report/campaign_analysis.hpp"
 #include "report/figures.hpp"
+#include "report/output_manifest.hpp"
 #include "report/report_files.hpp"
+#include "store/h5md_particles.hpp"
+#include "version/build_info.hpp"
 
 namespace {
 
-// Writes each SET/INDEX/SPECIMEN of exports as OUT/specimens/SET.INDEX.SPECIMEN.vtu and .dump.
+// Writes each SET/INDEX/SPECIMEN of exports as OUT/specimens/SET.INDEX.SPECIMEN.vtu, .box.vtu,
+// .h5md, .dump and .data, and OUT/specimens/specimens.pvd collecting every .vtu when there are
+// several.
 void export_specimens(const jam::campaign::StoreReader& store,
                       const std::vector<std::string>& exports, const std::string& out) {
+  std::vector<jam::analysis::CollectionEntry> collection;
   for (const auto& target : exports) {
     const auto first = target.find('/'), second = target.rfind('/');
     const jam::campaign::StoredJob* job = nullptr;
@@ -44,20 +51,44 @@ void export_specimens(const jam::campaign::StoreReader& store,
     }
     const std::string name = target.substr(second + 1);
     const jam::core::State state = store.specimen(*job, name);
-    const std::filesystem::path base =
-        std::filesystem::path(out) / "specimens" /
-        (job->set + "." + std::to_string(job->set_index) + "." + name);
+    const std::string stem = job->set + "." + std::to_string(job->set_index) + "." + name;
+    const std::filesystem::path base = std::filesystem::path(out) / "specimens" / stem;
     std::filesystem::create_directories(base.parent_path());
     jam::analysis::write_vtu(base.string() + ".vtu", state);
+    jam::analysis::write_box_vtu(base.string() + ".box.vtu", state);
+    jam::campaign::write_h5md_file(base.string() + ".h5md", state, target);
     jam::analysis::write_lammps_dump(base.string() + ".dump", state);
-    std::cout << "jamanalyze: wrote " << base.string() << ".vtu and .dump\n";
+    jam::analysis::write_lammps_data(base.string() + ".data", state);
+    collection.push_back({stem + ".vtu", stem});
+    collection.push_back({stem + ".box.vtu", stem + " box"});
+    std::cout << "jamanalyze: wrote " << base.string()
+              << ".vtu and .box.vtu (ParaView), .h5md (MDAnalysis, h5py), .dump (OVITO, LAMMPS "
+                 "read_dump) and .data (LAMMPS read_data)\n";
   }
+  if (exports.size() > 1) {
+    const auto pvd = std::filesystem::path(out) / "specimens" / "specimens.pvd";
+    jam::analysis::write_pvd(pvd.string(), collection);
+    std::cout << "jamanalyze: wrote " << pvd.string() << " (every exported specimen at once)\n";
+  }
+}
+
+// Creates the output folder, removes what an earlier jamanalyze wrote there (its manifest) and
+// returns the time from which the files written count as this analysis's.
+std::filesystem::file_time_type start_output(const std::string& out) {
+  jam::analysis::prepare_output_folder(out);
+  const auto removed = jam::analysis::remove_earlier_output(out);
+  if (!removed.empty()) {
+    std::cout << "jamanalyze: removed " << removed.size() << " files an earlier analysis wrote in "
+              << out << " (listed in its " << jam::analysis::manifest_name << ")\n";
+  }
+  return jam::analysis::open_output_manifest(out);
 }
 
 // The single-store report: report.md, report.json, tables and figures.
 void report(const std::string& store_path, const std::vector<std::string>& exports,
             const std::string& out) {
   const jam::campaign::StoreReader store(store_path);
+  const auto since = start_output(out);
   export_specimens(store, exports, out);
   const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store);
   std::vector<std::string> notes;
@@ -66,6 +97,7 @@ void report(const std::string& store_path, const std::vector<std::string>& expor
   for (const auto& note : notes) {
     std::cout << "jamanalyze: " << note << "\n";
   }
+  jam::analysis::write_output_manifest(out, since);
   for (const auto& missing : analysis.missing) {
     std::cout << "jamanalyze: missing: " << missing << "\n";
   }
@@ -118,7 +150,7 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
   for (const auto& path : paths) {  // every store opens before anything is written
     readers.push_back(std::make_unique<jam::campaign::StoreReader>(path));
   }
-  jam::analysis::prepare_output_folder(out);
+  const auto since = start_output(out);
   std::vector<jam::analysis::AnalysedStore> stores;
   for (const auto& store : readers) {
     stores.push_back(jam::analysis::analyse_store(*store, throughput));
@@ -127,6 +159,7 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
   std::vector<std::string> notes;
   const auto figure = jam::analysis::write_comparison_figure(comparison, out, notes);
   jam::analysis::write_comparison_files(comparison, out, figure);
+  jam::analysis::write_output_manifest(out, since);
   print_comparison(comparison);
   for (const auto& note : notes) {
     std::cout << "jamanalyze: " << note << "\n";
@@ -144,18 +177,26 @@ int main(int argc, char** argv) {
       "jamanalyze: jamming densities, critical states and failure envelopes of a store; with "
       "--compare, the error of each answer of candidate stores against a reference store and "
       "its cost"};
+  app.set_version_flag("--version", jam::core::version_text("jamanalyze"));
+  app.footer(
+      "Exit status: 0 written; 2 bad input or a failed analysis (a store that does not open: "
+      "nothing written); a command-line error: CLI11's code for it (non-zero, e.g. 114 for an "
+      "option without its value, 109 for an extra argument).\nBefore writing, the files an earlier "
+      "jamanalyze wrote into --out (its jamanalyze-manifest.txt) are removed; nothing else is.");
   std::string store_path, out = "analysis";
   auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
   std::vector<std::string> exports, compared;
   double throughput = 0.0;
   app.add_option("--out", out,
                  "output folder (report.json, report.md, tables/, figures/; with --compare "
-                 "compare.csv, compare.json, compare.md, figures/compare.png)");
+                 "compare.csv, compare.json, compare.md, figures/compare.png)")
+      ->capture_default_str();
   auto* export_option =
       app.add_option("--export", exports,
                      "SET/INDEX/SPECIMEN: also write that saved specimen as OUT/specimens/"
-                     "SET.INDEX.SPECIMEN.vtu (ParaView) and .dump (LAMMPS text dump, OVITO); "
-                     "repeatable");
+                     "SET.INDEX.SPECIMEN.vtu and .box.vtu (ParaView), .h5md (MDAnalysis), "
+                     ".dump (OVITO, LAMMPS read_dump) and .data (LAMMPS read_data); "
+                     "repeatable (several: also specimens.pvd)");
   auto* compare_option =
       app.add_option("--compare", compared,
                      "REF.h5 CAND.h5 [CAND.h5 ...]: the error of each answer of each candidate "

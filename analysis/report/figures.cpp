@@ -18,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* preamble =
-    "set terminal pngcairo size 900,650 font 'Sans,12'\n"
     "set key top left box opaque\n"
     "set grid lc rgb '#dddddd'\n";
 
@@ -36,6 +35,24 @@ std::string exact(double x) {
   std::ostringstream text;
   text << std::setprecision(17) << x;
   return text.str();
+}
+
+// The formats every figure is drawn in; the script's variable `format` chooses one (png when
+// unset), so that `gnuplot -e "format='svg'" NAME.gp` redraws a figure.
+const char* const formats[] = {"png", "pdf", "svg"};
+
+// The lines that choose the terminal of figure name, width × height pixels (PDF: at 100 per
+// inch), and its output file NAME.FORMAT.
+std::string terminal(const std::string& name, int width, int height) {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "if (!exists('format')) format = 'png'\n"
+                "if (format eq 'png') { set terminal pngcairo size %d,%d font 'Sans,12' }\n"
+                "if (format eq 'pdf') { set terminal pdfcairo size %g,%g font 'Sans,12' }\n"
+                "if (format eq 'svg') { set terminal svg size %d,%d font 'Sans,12' }\n"
+                "set output '%s.'.format\n",
+                width, height, width / 100.0, height / 100.0, width, height, name.c_str());
+  return text;
 }
 
 bool gnuplot_available() {
@@ -85,7 +102,7 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
   fs::create_directories(dir / "data");
   std::vector<std::pair<std::string, std::string>> scripts;  // name, script text
   const auto add = [&](const std::string& name, const std::string& body) {
-    scripts.emplace_back(name, std::string(preamble) + "set output '" + name + ".png'\n" + body);
+    scripts.emplace_back(name, terminal(name, 900, 650) + preamble + body);
   };
 
   // Fig. 1: two compressions (φ_0 nearest the paper's 0.5233 and 0.5762) with their fits.
@@ -115,10 +132,7 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
         "unset multiplot\n",
         t1->phi_0, fit_title(t1->fit_z4).c_str(), t2->phi_0, fit_title(t2->fit_z4).c_str(),
         t1->phi_0, t2->phi_0);
-    scripts.emplace_back("fig1", std::string(preamble) +
-                                     "set terminal pngcairo size 1400,600 font 'Sans,12'\n"
-                                     "set output 'fig1.png'\n" +
-                                     body);
+    scripts.emplace_back("fig1", terminal("fig1", 1400, 600) + preamble + body);
 
     // Fig. 2a: φ_j against φ_0.
     auto out = data_file(dir / "data" / "fig2a.dat");
@@ -378,9 +392,14 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
     return produced;
   }
   for (const auto& [name, text] : scripts) {
-    const std::string command =
-        "cd '" + dir.string() + "' && gnuplot '" + name + ".gp' > '" + name + ".log' 2>&1";
-    if (std::system(command.c_str()) == 0 && fs::exists(dir / (name + ".png"))) {
+    bool drawn = true;
+    fs::remove(dir / (name + ".log"));
+    for (const char* format : formats) {
+      const std::string command = "cd '" + dir.string() + "' && gnuplot -e \"format='" + format +
+                                  "'\" '" + name + ".gp' >> '" + name + ".log' 2>&1";
+      drawn = drawn && std::system(command.c_str()) == 0 && fs::exists(dir / (name + "." + format));
+    }
+    if (drawn) {
       produced.push_back("figures/" + name + ".png");
     } else {
       notes.push_back("gnuplot failed on " + name + ".gp (see figures/" + name + ".log)");

@@ -24,3 +24,10 @@ target_include_directories(test_analysis_compare PRIVATE ${CMAKE_CURRENT_SOURCE_
 target_compile_definitions(test_analysis_compare PRIVATE
   JAM_TINY_CAMPAIGN="${PROJECT_SOURCE_DIR}/tests/campaign/campaigns/tiny.json")
 gtest_discover_tests(test_analysis_compare TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60)
+
+# jamanalyze end to end: exports, figure formats, the manifest's clean-up; --version and --help
+# of every binary.
+add_test(NAME analysis.jamanalyze_exports_and_cleans
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/jamanalyze_test.sh $<TARGET_FILE:jamcampaign>
+                 $<TARGET_FILE:jamanalyze> ${PROJECT_SOURCE_DIR}/tests/campaign/campaigns/tiny.json)
+set_tests_properties(analysis.jamanalyze_exports_and_cleans PROPERTIES TIMEOUT 240)

@@ -1,0 +1,60 @@
+#!/bin/bash
+# jamanalyze end to end on the tiny campaign: the exports of a specimen (.vtu, .box.vtu, .h5md,
+# .dump, .data; specimens.pvd for several), the figures as PNG, PDF and SVG, and a second
+# analysis into the same folder that removes what the first wrote (its manifest) and nothing
+# else.
+# Usage: jamanalyze_test.sh JAMCAMPAIGN JAMANALYZE TINY_CAMPAIGN
+set -u
+jamcampaign=$(realpath "$1") jamanalyze=$(realpath "$2") campaign=$(realpath "$3")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+"$jamcampaign" "$campaign" --store tiny.h5 > campaign.log 2>&1 || fail "the tiny campaign: $(tail -3 campaign.log)"
+
+"$jamanalyze" tiny.h5 --out out --export dense/0/dense --export dense/1/dense > first.log 2>&1 || fail "first analysis: $(tail -3 first.log)"
+for ext in vtu box.vtu h5md dump data; do
+  [ -s out/specimens/dense.0.dense.$ext ] || fail "no dense.0.dense.$ext"
+done
+[ -s out/specimens/specimens.pvd ] || fail "no specimens.pvd for two exports"
+grep -c '<DataSet' out/specimens/specimens.pvd | grep -qx 4 || fail "the collection does not list 2 specimens and 2 boxes"
+if command -v gnuplot > /dev/null; then
+  for ext in png pdf svg; do
+    ls out/figures/*.$ext > /dev/null 2>&1 || fail "no figure as $ext: $(ls out/figures)"
+  done
+  head -c 4 out/figures/fig1.pdf | grep -q '%PDF' || fail "fig1.pdf is not a PDF"
+  grep -q '<svg' out/figures/fig1.svg || fail "fig1.svg is not an SVG"
+fi
+[ -f out/jamanalyze-manifest.txt ] || fail "no manifest"
+grep -qx 'specimens/dense.1.dense.h5md' out/jamanalyze-manifest.txt || fail "the manifest misses an export"
+grep -qx 'report.json' out/jamanalyze-manifest.txt || fail "the manifest misses report.json"
+
+# A user's files in the folder, and a stale file of an earlier analysis named in the manifest.
+echo mine > out/notes.txt
+echo mine > out/specimens/my-specimen.txt
+echo 'figures/fig3a.png' >> out/jamanalyze-manifest.txt
+echo stale > out/figures/fig3a.png
+echo '../outside.txt' >> out/jamanalyze-manifest.txt
+echo outside > outside.txt
+"$jamanalyze" tiny.h5 --out out --export dense/1/dense > second.log 2>&1 || fail "second analysis: $(tail -3 second.log)"
+grep -q "removed [0-9]* files an earlier analysis wrote" second.log || fail "no word of the removal: $(cat second.log)"
+[ ! -e out/specimens/dense.0.dense.vtu ] || fail "the first analysis's export is still there"
+[ ! -e out/specimens/specimens.pvd ] || fail "the collection of two exports is still there"
+[ ! -e out/figures/fig3a.png ] || fail "a figure of the earlier analysis is still there"
+[ -s out/specimens/dense.1.dense.h5md ] || fail "the second analysis's export is missing"
+[ "$(cat out/notes.txt)" = mine ] || fail "a user's file was removed"
+[ "$(cat out/specimens/my-specimen.txt)" = mine ] || fail "a user's file beside the exports was removed"
+[ "$(cat outside.txt)" = outside ] || fail "a file outside --out was removed"
+grep -q 'notes.txt' out/jamanalyze-manifest.txt && fail "the manifest lists a user's file"
+
+# Every binary says its version, git revision and libraries.
+for binary in "$jamcampaign" "$jamanalyze" "$(dirname "$jamcampaign")/jamjob" "$(dirname "$jamcampaign")/jambench"; do
+  "$binary" --version > version.log 2>&1 || fail "$(basename "$binary") --version: status $?"
+  grep -q "^$(basename "$binary") [0-9]*\.[0-9]*\.[0-9]* (git [0-9a-z-]*)" version.log || fail "$(basename "$binary") --version: $(cat version.log)"
+  grep -q "HDF5 [0-9]" version.log && grep -q "MPI" version.log || fail "$(basename "$binary") --version names no HDF5 or MPI: $(cat version.log)"
+  "$binary" --help > help.log 2>&1 || fail "$(basename "$binary") --help: status $?"
+  grep -q "Exit status: 0" help.log || fail "$(basename "$binary") --help shows no exit status"
+done
+"$jamcampaign" --help | grep -q "checkpoint-seconds FLOAT:POSITIVE=600" || fail "jamcampaign --help shows no default for --checkpoint-seconds: $("$jamcampaign" --help | grep checkpoint-seconds)"
+echo "ok: exports, figures in three formats, earlier output removed and nothing else, --version and --help"
