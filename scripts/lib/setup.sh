@@ -4,10 +4,14 @@
 JAM_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libcli11-dev nlohmann-json3-dev
               libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libgtest-dev gnuplot-nox
               slurm-wlm munge)
+# The readers the tests open the exports with (MDAnalysis, LAMMPS, ParaView) and the schema
+# checker; about 1.7 GB installed, 210 MB downloaded. Only scripts/test needs them.
+JAM_TEST_PACKAGES=(python3-mdanalysis python3-h5py lammps python3-paraview python3-jsonschema)
 
+# ensure_packages [EXTRA ...]: installs what is missing of JAM_PACKAGES and the extra packages.
 ensure_packages() {
   local missing=()
-  for p in "${JAM_PACKAGES[@]}"; do
+  for p in "${JAM_PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
