@@ -19,13 +19,12 @@ namespace jam::analysis {
 namespace {
 
 TEST(export_lammps_data, CoresReaderGetsTheGrainsBackExactly) {
-  const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
-  const core::State& s = specimen.state;
   test::ScratchFolder folder("data_read_back");
-  const std::string path = folder.file("specimen.data");
-  write_lammps_data(path, s);
-  EXPECT_EQ(folder.entries(), std::vector<std::string>{"specimen.data"});
-  const core::LammpsData data = core::read_lammps_data_file(path);
+  const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
+  write_lammps_data(folder.file("specimen.data"), specimen.state);
+  EXPECT_EQ(folder.entries(), std::vector<std::string>{"specimen.data"});  // no temporary left
+  const core::LammpsData data = core::read_lammps_data_file(folder.file("specimen.data"));
+  const core::State& s = specimen.state;
   EXPECT_EQ(data.lengths, specimen.lengths);
   ASSERT_EQ(data.position.cols(), 8);
   const core::PeriodicCell cell(s.reference_lengths, s.strain);
@@ -77,14 +76,17 @@ std::string run_lammps(const test::ScratchFolder& folder, const std::string& inp
 }
 
 TEST(export_lammps_data, LammpsReadsTheDataFileAndTheDump) {
-  if (std::system("command -v lmp > /dev/null 2>&1") != 0) {
+  const bool installed = std::system("command -v lmp > /dev/null 2>&1") == 0;
+  if (!installed) {
     GTEST_SKIP() << "lmp not installed (apt-get install lammps, as scripts/test does): LAMMPS "
                     "check skipped";
   }
-  const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
   test::ScratchFolder folder("data_lammps");
-  write_lammps_data(folder.file("specimen.data"), specimen.state);
-  write_lammps_dump(folder.file("specimen.dump"), specimen.state);
+  const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
+  for (const char* file : {"specimen.data", "specimen.dump"}) {
+    (std::string(file).ends_with(".data") ? write_lammps_data : write_lammps_dump)(
+        folder.file(file), specimen.state);
+  }
   const char* report =
       "print \"$(atoms) $(lx:%.17g) $(ly:%.17g) $(lz:%.17g) $(c_rmin:%.17g) $(c_rmax:%.17g) "
       "$(c_mmax:%.17g) $(x[108]:%.17g) $(vx[108]:%.17g)\" append out.txt\n";

@@ -4,11 +4,10 @@
 # checkpoints with status 3 and the same command resumes to the rows of an uninterrupted run.
 # Usage: jamjob_start_test.sh JAMJOB
 set -u
-jamjob=$(realpath "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
 fail() { echo "FAIL: $*"; exit 1; }
+jamjob=$(realpath "$1")
+work=$(mktemp -d) && cd "$work" || fail "no scratch folder"
+trap 'rm -rf "$work"' EXIT
 
 # 40 grains at random in a 0.6 mm cube, as a packing and as a LAMMPS data file.
 awk 'BEGIN { srand(7); L = 6e-4; n = 40; print "# N L"; print n, L;

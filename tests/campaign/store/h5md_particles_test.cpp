@@ -134,12 +134,12 @@ std::string expected_file(const core::State& state) {
   return path;
 }
 
-TEST(h5md_particles, MDAnalysisLoadsAStandaloneFileWithoutATopology) {
-  const core::State state = five_grains();
-  const std::string path = scratch("mdanalysis"), expected = expected_file(state);
-  write_h5md_file(path, state, "dense/0/dense");
+// Runs mdanalysis_check on the file at path (removed afterwards); skips without MDAnalysis.
+void expect_mdanalysis_reads(const std::string& path, bool standalone, const core::State& state) {
+  const std::string expected = expected_file(state);
   const int status =
-      run_python("MDAnalysis", mdanalysis_check, "'" + path + "' 1 '" + expected + "'");
+      run_python("MDAnalysis", mdanalysis_check,
+                 "'" + path + "' " + (standalone ? "1" : "0") + " '" + expected + "'");
   std::filesystem::remove(path);
   std::filesystem::remove(expected);
   if (status < 0) {
@@ -149,9 +149,16 @@ TEST(h5md_particles, MDAnalysisLoadsAStandaloneFileWithoutATopology) {
   EXPECT_EQ(status, 0);
 }
 
+TEST(h5md_particles, MDAnalysisLoadsAStandaloneFileWithoutATopology) {
+  const core::State state = five_grains();
+  const std::string path = scratch("mdanalysis");
+  write_h5md_file(path, state, "dense/0/dense");
+  expect_mdanalysis_reads(path, true, state);
+}
+
 TEST(h5md_particles, MDAnalysisReadsTheFirstOfSeveralParticlesGroups) {
   const core::State state = five_grains();
-  const std::string path = scratch("groups"), expected = expected_file(state);
+  const std::string path = scratch("groups");
   {
     silence_hdf5_errors();
     const Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
@@ -162,15 +169,7 @@ TEST(h5md_particles, MDAnalysisReadsTheFirstOfSeveralParticlesGroups) {
     other.position.array() *= 0.5;
     write_h5md_particles(file.get(), "/particles/b.00000.dense", other);
   }
-  const int status =
-      run_python("MDAnalysis", mdanalysis_check, "'" + path + "' 0 '" + expected + "'");
-  std::filesystem::remove(path);
-  std::filesystem::remove(expected);
-  if (status < 0) {
-    GTEST_SKIP() << "MDAnalysis not installed for /usr/bin/python3 (apt-get install "
-                    "python3-mdanalysis, as scripts/test does): check skipped";
-  }
-  EXPECT_EQ(status, 0);
+  expect_mdanalysis_reads(path, false, state);
 }
 
 }  // namespace
