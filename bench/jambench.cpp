@@ -19,7 +19,6 @@ int main(int argc, char** argv) {
       "Exit status: 0 measured (one JSON line); 1 a packing that does not read or a run that "
       "fails; a command-line error: CLI11's code for it (non-zero, e.g. 106 for a missing "
       "--steps).");
-  app.option_defaults()->always_capture_default();
   std::string packing_path;
   std::int64_t steps = 0;
   double dt = 2e-8;
@@ -35,6 +34,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--steps", steps, "number of time steps")->required()->check(CLI::PositiveNumber);
+  app.option_defaults()->always_capture_default();  // the options below show their defaults
   app.add_option("--dt", dt, "time step [s]")->check(CLI::PositiveNumber);
   app.add_option("--rate", rate, "true strain rates E1 E2 E3 [1/s], compression positive")
       ->expected(3);
