@@ -99,7 +99,7 @@ def main():
     for level in args.levels:
         variant = copy.deepcopy(base)
         apply(variant, args.knob, level)
-        label = f"{level:g}"
+        label = f"{level:g}".replace("e+0", "e").replace("e+", "e")  # a valid campaign name
         variant["name"] = f"{prefix}-{args.knob}-{label}"
         kept = f" (only the sets {', '.join(x['name'] for x in base['sets'])})" if args.sets else ""
         variant["description"] = (f"{base['name']}{kept} with {args.knob} = {label} "
