@@ -1,5 +1,6 @@
 #include "compare/answers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -10,6 +11,27 @@
 namespace jam::analysis {
 
 namespace {
+
+// The scatter of one test's φ_j about the constant-then-linear φ_j(φ_0) of the φ_jm analysis:
+// √(Σ r²/(n − 3)) over the long-branch tests whose Eq. 4 fit converged (three parameters: the
+// plateau, the knee and the slope). NaN without φ_jm or with fewer than four tests. One test's
+// φ_j at a given φ_0 is uncertain by this much, whatever its fit's standard error.
+double single_test_scatter(const CampaignAnalysis& a) {
+  const MinimalJammingDensity& m = a.phi_jm;
+  if (!std::isfinite(m.phi_jm) || !std::isfinite(m.knee) || !std::isfinite(m.slope)) {
+    return NAN;
+  }
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& t : a.compressions) {
+    if (t.final_pressure >= long_branch_pressure && t.fit_z4.converged) {
+      const double r = t.fit_z4.law.phi_j - (m.phi_jm + m.slope * std::max(0.0, t.phi_0 - m.knee));
+      sum += r * r;
+      ++n;
+    }
+  }
+  return n > 3 ? std::sqrt(sum / static_cast<double>(n - 3)) : NAN;
+}
 
 Answer jamming_density_at(const CampaignAnalysis& a, const std::string& name, double phi_0) {
   Answer answer;
@@ -27,7 +49,10 @@ Answer jamming_density_at(const CampaignAnalysis& a, const std::string& name, do
   answer.job = test->label.set + " " + std::to_string(test->label.set_index);
   if (test->fit_z4.converged) {
     answer.value = test->fit_z4.law.phi_j;
-    answer.stat_error = test->fit_z4.standard_error.phi_j;
+    const double scatter = single_test_scatter(a);
+    answer.stat_error = std::isfinite(scatter)
+                            ? std::hypot(test->fit_z4.standard_error.phi_j, scatter)
+                            : test->fit_z4.standard_error.phi_j;
   }
   return answer;
 }
@@ -89,10 +114,12 @@ const std::string& answer_definition(const std::string& name) {
        "error by bootstrap over tests (analysis/README.md)"},
       {"phi_j_0.5233",
        "phi_j of the Eq. 4 fit with C = Z4 of the compression test whose phi_0 "
-       "is nearest 0.5233 (among those reaching p' >= 0.01), fit standard error"},
+       "is nearest 0.5233 (among those reaching p' >= 0.01); error: its fit's standard error and "
+       "the scatter of single tests about the phi_j(phi_0) line of phi_jm (rms, 3 parameters)"},
       {"phi_j_0.5762",
        "phi_j of the Eq. 4 fit with C = Z4 of the compression test whose phi_0 "
-       "is nearest 0.5762 (among those reaching p' >= 0.01), fit standard error"},
+       "is nearest 0.5762 (among those reaching p' >= 0.01); error: its fit's standard error and "
+       "the scatter of single tests about the phi_j(phi_0) line of phi_jm (rms, 3 parameters)"},
       {"friction_angle_deg",
        "friction angle [deg] of the Mohr-Coulomb envelope fitted to the "
        "steady critical states, error delta(sin phi)/cos phi"},

@@ -23,7 +23,8 @@ struct Answer {
 };
 
 /// The answers of a campaign, in this order: phi_jm; phi_j_0.5233 and phi_j_0.5762 (Eq. 4 with
-/// C = Z⁴ of reference_test at that φ_0, with the fit's standard error); friction_angle_deg
+/// C = Z⁴ of reference_test at that φ_0; error: the fit's standard error and the scatter of
+/// single tests about φ_jm's constant-then-linear φ_j(φ_0), in quadrature); friction_angle_deg
 /// (Mohr–Coulomb, degrees); M_b0, M_b0.5, M_b1 (critical q/p' of the Mohr–Coulomb fit at
 /// b = 0, 0.5, 1, envelope/stress_ratio.hpp, error propagated from that of sin φ);
 /// csl_distance_mean (mean |Δφ| of the critical states from the loosest jammed line, no error);

@@ -72,6 +72,27 @@ TEST(Answers, FromASyntheticCampaign) {
   EXPECT_EQ(answers["liquefied_fraction"].detail, "1 of 4 shear tests");
 }
 
+TEST(Answers, OneTestsJammingDensityIsUncertainByTheScatterOfSingleTests) {
+  // Five long-branch tests about φ_j = 0.575 + 0.5·max(0, φ_0 − 0.55), residuals ±0.004, 0, and
+  // a short one (p' = 0.005) that is left out: √((4 · 0.004²)/(5 − 3)) = 0.004·√2.
+  CampaignAnalysis a;
+  a.compressions = {compression("compression", 0, 0.579, true, 0.50, 0.02, 1e-4),
+                    compression("compression", 1, 0.571, true, 0.52, 0.02, 1e-4),
+                    compression("compression", 2, 0.575, true, 0.54, 0.02, 1e-4),
+                    compression("compression", 3, 0.589, true, 0.57, 0.02, 1e-4),
+                    compression("compression", 4, 0.591, true, 0.59, 0.02, 1e-4),
+                    compression("compression", 5, 0.700, true, 0.5233, 0.005, 1e-4)};
+  a.phi_jm.phi_jm = 0.575;
+  a.phi_jm.knee = 0.55;
+  a.phi_jm.slope = 0.5;
+  auto answers = by_name(campaign_answers(a));
+  const double scatter = 0.004 * std::sqrt(2.0);
+  EXPECT_EQ(answers["phi_j_0.5233"].value, 0.571);
+  EXPECT_NEAR(answers["phi_j_0.5233"].stat_error, std::hypot(1e-4, scatter), 1e-15);
+  EXPECT_EQ(answers["phi_j_0.5762"].value, 0.589);
+  EXPECT_NEAR(answers["phi_j_0.5762"].stat_error, std::hypot(1e-4, scatter), 1e-15);
+}
+
 TEST(Answers, AnEmptyCampaignHasNoValues) {
   for (const auto& a : campaign_answers(CampaignAnalysis{})) {
     EXPECT_TRUE(std::isnan(a.value)) << a.name;
