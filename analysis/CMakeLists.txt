@@ -43,4 +43,4 @@ add_library(jam::analysis_compare ALIAS jam_analysis_compare)
 target_link_libraries(jam_analysis_compare PUBLIC jam::analysis_report)
 
 add_executable(jamanalyze jamanalyze.cpp)
-target_link_libraries(jamanalyze PRIVATE jam::analysis_compare CLI11::CLI11)
+target_link_libraries(jamanalyze PRIVATE jam::analysis_compare jam::cli)

@@ -4,7 +4,6 @@
 /// stores of the same campaign with one knob changed to the error of each answer against its
 /// cost: compare.csv, compare.json, compare.md and figures/compare.png.
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/usage.hpp"
 #include "compare/compare_figure.hpp"
 #include "compare/compare_files.hpp"
 #include "compare/store_comparison.hpp"
@@ -176,7 +176,9 @@ int main(int argc, char** argv) {
               },
               "POSITIVE")
           ->needs(compare_option);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
   try {
     if (!compared.empty()) {
       compare(compared, out,

@@ -1,2 +1,2 @@
 add_executable(jambench jambench.cpp)
-target_link_libraries(jambench PRIVATE jam::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(jambench PRIVATE jam::core jam::cli nlohmann_json::nlohmann_json)

@@ -1,13 +1,13 @@
 /// @file
 /// jambench: throughput of the serial core on a packing (SPEC §6). One JSON line on stdout.
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cli/usage.hpp"
 #include "io/packing_file.hpp"
 #include "system/simulation.hpp"
 
@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   app.add_option("--observe-every", observe_every,
                  "also observe (stress, Z, Z4, energies) every K steps, as a recording would")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
 
   try {
     const jam::core::Packing packing = jam::core::read_packing_file(packing_path);

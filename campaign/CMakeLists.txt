@@ -5,7 +5,7 @@ target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)
 
 add_executable(jamjob job/jamjob.cpp)
-target_link_libraries(jamjob PRIVATE jam::job CLI11::CLI11)
+target_link_libraries(jamjob PRIVATE jam::job jam::cli)
 
 # The campaign engine: plan (expansion, hashes, cost), store (HDF5 through the MPI-IO driver),
 # run (job execution with checkpoints, scheduling, the MPI master and workers).
@@ -13,6 +13,7 @@ add_library(jam_campaign
   plan/campaign_plan.cpp
   plan/cost_estimate.cpp
   plan/plan_summary.cpp
+  plan/cost_calibration.cpp
   store/hdf5_handle.cpp
   store/hdf5_fields.cpp
   store/row_datasets.cpp
@@ -20,6 +21,7 @@ add_library(jam_campaign
   store/store_identity.cpp
   store/store.cpp
   store/store_reader.cpp
+  run/atomic_file.cpp
   run/job_files.cpp
   run/set_aside.cpp
   run/store_lock.cpp
@@ -27,10 +29,17 @@ add_library(jam_campaign
   run/interrupts.cpp
   run/job_execution.cpp
   run/scheduler.cpp
+  run/schedule_forecast.cpp
+  run/status_report.cpp
+  run/progress.cpp
+  run/local_worker.cpp
+  run/worker_ranks.cpp
+  run/master.cpp
   run/campaign_run.cpp)
 add_library(jam::campaign ALIAS jam_campaign)
 target_include_directories(jam_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jam_campaign PUBLIC jam::job MPI::MPI_CXX HDF5::HDF5)
+find_package(Threads REQUIRED)
+target_link_libraries(jam_campaign PUBLIC jam::job MPI::MPI_CXX HDF5::HDF5 Threads::Threads)
 
 add_executable(jamcampaign jamcampaign.cpp)
-target_link_libraries(jamcampaign PRIVATE jam::campaign CLI11::CLI11)
+target_link_libraries(jamcampaign PRIVATE jam::campaign jam::cli)

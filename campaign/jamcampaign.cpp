@@ -1,22 +1,136 @@
 /// @file
 /// jamcampaign: runs a campaign of specimen jobs over MPI ranks into one HDF5 store; the same
-/// command resumes an interrupted campaign.
+/// command resumes an interrupted campaign. --dry-run plans it, --status watches it.
 
 #include <mpi.h>
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <iostream>
 
+#include "cli/usage.hpp"
 #include "plan/campaign_plan.hpp"
+#include "plan/cost_calibration.hpp"
 #include "plan/plan_summary.hpp"
 #include "run/campaign_run.hpp"
 #include "run/interrupts.hpp"
+#include "run/status_report.hpp"
 #include "run/store_path.hpp"
-#include "store/store.hpp"
+
+namespace {
+
+using jam::campaign::ExitStatus;
+
+/// What the command line asks for.
+struct Request {
+  std::string campaign_path, status_store, calibration_store, format = "text";
+  jam::campaign::RunOptions options;
+  bool dry_run = false;
+  int planned_ranks = 0;  ///< 0: this run's ranks
+  int cores = 0;          ///< for the suggested sbatch line; 0: as many as help
+};
+
+// A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
+const CLI::Validator finite_positive(
+    [](const std::string& text) {
+      double x = 0.0;
+      return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x > 0.0
+                 ? std::string()
+                 : "expected a finite number > 0, not " + text;
+    },
+    "POSITIVE");
+
+void describe_command_line(CLI::App& app, Request& r) {
+  app.add_option("campaign", r.campaign_path, "campaign file (JSON)");
+  app.add_option("--store", r.options.store_path,
+                 "store file (default: <campaign name>.h5 in the current folder)");
+  app.add_flag("--dry-run", r.dry_run,
+               "plan the campaign (jobs, critical path, wall time on P ranks, store size, an "
+               "sbatch line); run nothing");
+  app.add_option("--format", r.format, "how the plan is printed: text, or json (one object)")
+      ->check(CLI::IsMember({"text", "json"}));
+  app.add_option("--ranks", r.planned_ranks, "with --dry-run: plan for this many ranks")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--cores", r.cores, "with --dry-run: the sbatch line for at most this many cores")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--calibrate", r.calibration_store,
+                 "with --dry-run: refit the cost model from a finished store (its jobs' stages' "
+                 "steps and its measured throughput) and plan with it");
+  app.add_option("--status", r.status_store,
+                 "print the progress of the campaign writing (or having written) this store: "
+                 "done, running, failed, remaining, throughput, time left; read-only");
+  app.add_option("--checkpoint-seconds", r.options.checkpoint_seconds,
+                 "wall time between a running job's checkpoints [s]")
+      ->check(finite_positive);
+  app.add_option("--status-seconds", r.options.status_seconds,
+                 "wall time between status lines [s]")
+      ->check(finite_positive);
+}
+
+// Returns an error message when the options do not make one request.
+std::string inconsistency(const Request& r) {
+  if (!r.status_store.empty()) {
+    return r.campaign_path.empty() ? "" : "--status takes a store, not a campaign file";
+  }
+  if (r.campaign_path.empty()) {
+    return "a campaign file is required (or --status STORE)";
+  }
+  if (!r.dry_run && (!r.calibration_store.empty() || r.planned_ranks > 0 || r.cores > 0)) {
+    return "--calibrate, --ranks and --cores plan a campaign: they need --dry-run";
+  }
+  return "";
+}
+
+int plan_and_run(Request& r, int rank, int ranks) {
+  jam::campaign::CampaignPlan plan;
+  jam::campaign::CostModel model = jam::campaign::calibrated_cost_model();
+  try {
+    plan = jam::campaign::read_campaign_file(r.campaign_path);
+    if (!r.calibration_store.empty()) {
+      model = jam::campaign::calibrate_cost_model(r.calibration_store,
+                                                  rank == 0 ? &std::cout : nullptr);
+    }
+    if (r.options.store_path.empty()) {
+      r.options.store_path = plan.name + ".h5";
+    }
+    // One spelling for every path to the same store: a symbolic link or ".." cannot give two
+    // masters two locks on one store.
+    r.options.store_path = jam::campaign::resolved_store_path(r.options.store_path);
+  } catch (const std::exception& e) {
+    if (rank == 0) {
+      std::cerr << "jamcampaign: " << e.what() << std::endl;
+    }
+    return ExitStatus::bad_input;
+  }
+  const jam::campaign::PlanRequest planning{r.planned_ranks > 0 ? r.planned_ranks : ranks,
+                                            r.cores, r.options.store_path, r.campaign_path};
+  if (rank == 0) {
+    const auto estimate = jam::campaign::estimate_plan(plan, model, planning);
+    if (r.format == "json") {
+      std::cout << jam::campaign::plan_summary_json(plan, estimate).dump(1) << std::endl;
+    } else {
+      jam::campaign::print_plan_summary(std::cout, plan, estimate, r.dry_run);
+    }
+  }
+  if (r.dry_run) {
+    return ExitStatus::complete;
+  }
+  try {
+    return jam::campaign::run_campaign(plan, r.options, MPI_COMM_WORLD);
+  } catch (const std::exception& e) {
+    // The job files keep every finished job and every checkpoint: the same command resumes.
+    std::cerr << "jamcampaign: rank " << rank << ": " << e.what()
+              << " (stopping all ranks; run the same command to resume)" << std::endl;
+    MPI_Abort(MPI_COMM_WORLD, ExitStatus::error);
+    return ExitStatus::error;
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  // Rank 0 runs jobs on a second thread that never calls MPI: MPI from the main thread only.
+  int threading = MPI_THREAD_SINGLE;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &threading);
   // First of all: a time-limit warning during planning must checkpoint-and-stop, not kill.
   jam::campaign::catch_interrupts();
   int rank = 0, ranks = 1;
@@ -26,76 +140,32 @@ int main(int argc, char** argv) {
     MPI_Finalize();
     return status;
   };
+  if (threading < MPI_THREAD_FUNNELED) {
+    if (rank == 0) {
+      std::cerr << "jamcampaign: this MPI library does not provide MPI_THREAD_FUNNELED, which "
+                   "rank 0 needs to run jobs beside the master"
+                << std::endl;
+    }
+    return finish(ExitStatus::error);
+  }
 
   CLI::App app{"jamcampaign: run (or resume) a DEM campaign into one HDF5 store"};
-  std::string campaign_path;
-  jam::campaign::RunOptions options;
-  bool dry_run = false;
-  std::string format = "text";
-  app.add_option("campaign", campaign_path, "campaign file (JSON)")->required();
-  app.add_option("--store", options.store_path,
-                 "store file (default: <campaign name>.h5 in the current folder)");
-  app.add_flag("--dry-run", dry_run, "list the expanded jobs and the cost estimate; run nothing");
-  app.add_option("--format", format, "how the plan is printed: text, or json (one object)")
-      ->check(CLI::IsMember({"text", "json"}));
-  // A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
-  const CLI::Validator finite_positive(
-      [](const std::string& text) {
-        double x = 0.0;
-        return CLI::detail::lexical_cast(text, x) && std::isfinite(x) && x > 0.0
-                   ? std::string()
-                   : "expected a finite number > 0, not " + text;
-      },
-      "POSITIVE");
-  app.add_option("--checkpoint-seconds", options.checkpoint_seconds,
-                 "wall time between a running job's checkpoints [s]")
-      ->check(finite_positive);
-  app.add_option("--status-seconds", options.status_seconds, "wall time between status lines [s]")
-      ->check(finite_positive);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int status = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
-    return finish(status == 0 ? 0 : jam::campaign::ExitStatus::bad_input);
+  Request request;
+  describe_command_line(app, request);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv, rank == 0)) {
+    return finish(*status);
   }
-
-  jam::campaign::CampaignPlan plan;
-  try {
-    plan = jam::campaign::read_campaign_file(campaign_path);
-  } catch (const std::exception& e) {
+  if (const std::string wrong = inconsistency(request); !wrong.empty()) {
     if (rank == 0) {
-      std::cerr << "jamcampaign: " << e.what() << std::endl;
+      std::cerr << "jamcampaign: " << wrong << "\nRun with --help for more information."
+                << std::endl;
     }
-    return finish(jam::campaign::ExitStatus::bad_input);
+    return finish(jam::cli::usage_error);
   }
-  if (options.store_path.empty()) {
-    options.store_path = plan.name + ".h5";
+  if (!request.status_store.empty()) {
+    return finish(rank == 0 ? jam::campaign::print_store_status(std::cout, std::cerr,
+                                                                request.status_store)
+                            : ExitStatus::complete);
   }
-  try {
-    // One spelling for every path to the same store: a symbolic link or ".." cannot give two
-    // masters two locks on one store.
-    options.store_path = jam::campaign::resolved_store_path(options.store_path);
-  } catch (const std::exception& e) {
-    if (rank == 0) {
-      std::cerr << "jamcampaign: --store " << e.what() << std::endl;
-    }
-    return finish(jam::campaign::ExitStatus::bad_input);
-  }
-  if (rank == 0 && format == "json") {
-    std::cout << jam::campaign::plan_summary_json(plan).dump(1) << std::endl;
-  } else if (rank == 0) {
-    jam::campaign::print_plan_summary(std::cout, plan, ranks, dry_run);
-  }
-  if (dry_run) {
-    return finish(jam::campaign::ExitStatus::complete);
-  }
-  try {
-    return finish(jam::campaign::run_campaign(plan, options, MPI_COMM_WORLD));
-  } catch (const std::exception& e) {
-    // The job files keep every finished job and every checkpoint: the same command resumes.
-    std::cerr << "jamcampaign: rank " << rank << ": " << e.what()
-              << " (stopping all ranks; run the same command to resume)" << std::endl;
-    MPI_Abort(MPI_COMM_WORLD, jam::campaign::ExitStatus::error);
-    return jam::campaign::ExitStatus::error;
-  }
+  return finish(plan_and_run(request, rank, ranks));
 }

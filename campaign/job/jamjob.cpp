@@ -1,7 +1,6 @@
 /// @file
 /// jamjob: runs one specimen job from its JSON description (for debugging, or one specimen).
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/usage.hpp"
 #include "io/state_file.hpp"
 #include "job/job_json.hpp"
 #include "plan/content_hash.hpp"
@@ -57,7 +57,9 @@ int main(int argc, char** argv) {
                  "steps (the same command continues a killed job bit for bit)");
   app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints")
       ->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
 
   // Everything that can be refused is refused here, before anything is written.
   jam::core::Job job;

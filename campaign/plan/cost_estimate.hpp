@@ -1,9 +1,12 @@
 #pragma once
 /// @file
 /// What a job costs before it runs: grains, steps and core-hours, for --dry-run and for handing
-/// out the longest jobs first.
+/// out the longest jobs first. The model follows what each stage does (a relaxation that
+/// reaches force balance stops early, a gas of inserted grains runs to its cap, loading runs
+/// along its strain path) with constants fitted to measured campaigns (calibrate_cost_model).
 
 #include <cstdint>
+#include <functional>
 
 #include "protocol/job.hpp"
 
@@ -14,12 +17,66 @@ namespace jam::campaign {
 /// 1.7e7 to 1.9e7 (docs/performance.md). The lower end, so estimates err on the long side.
 inline constexpr double measured_particle_steps_per_second = 1.7e7;
 
-/// Assumptions where a stage's length depends on the physics.
-struct CostModel {
-  double relax_steps = 2e5;             ///< a relaxation, unless its max_steps is lower
-  double jammed_solid_fraction = 0.64;  ///< where a compression to a target p' is assumed to end
-  double expansion_strain = 0.02;       ///< volumetric strain of an expansion to a target p'
+/// What a stage is expected to do, as the cost model classes it.
+enum class StageKind {
+  none,           ///< no steps: insert, set_friction, save
+  relax_balance,  ///< relaxation of a jammed packing: ends at force balance, early
+  relax_gas,      ///< relaxation of a gas (grains that found no load-bearing network): its cap
+  compression,    ///< isotropic compression, along its strain path
+  expansion,      ///< isotropic expansion
+  shear,          ///< isochoric shear
 };
+
+/// The stage kind's name, as in --calibrate's table: "relax_balance", "compression", ...
+const char* stage_kind_name(StageKind kind);
+
+/// The model's constants. A relaxation is of a jammed packing when the grains were inserted
+/// with overlaps or jammed before, at a solid fraction above the jamming point of its friction,
+/// and (after loading to a target p') when that p' holds the network through the relaxation;
+/// else of a gas, which runs a fraction of its max_steps. Loading stages run their strain path's
+/// steps at the planned time step times a factor (the step in use can be lower, shear runs past
+/// its minimum strain until it is stationary).
+struct CostModel {
+  double relax_balance_steps = 2e5;  ///< [steps] a relaxation that ends in force balance
+  double relax_gas_fraction = 1.0;   ///< of its max_steps, a relaxation of a gas
+  double compression_factor = 1.0;   ///< measured / strain-path steps of a compression
+  double expansion_factor = 1.0;     ///< the same for an expansion
+  double shear_factor = 1.0;         ///< the same for shear (its path: the minimum strain)
+  /// Solid fractions above which a relaxation at μ ≤ 0.01 and at μ ≥ 0.5 holds a jammed
+  /// packing (between, linear in log10 μ).
+  double frictionless_jamming = 0.64, frictional_jamming = 0.575;
+  /// A relaxation after loading to a target p' below this unjams (the loading's kinetic
+  /// pressure decays) and runs as a gas.
+  double relax_holds_above_pressure = 1e-3;
+  /// A compression to a target p' ends at max(φ at its start, frictional_jamming) +
+  /// compression_stiffness·√p'.
+  double compression_stiffness = 0.35;
+  double particle_steps_per_second = measured_particle_steps_per_second;  ///< of one core
+};
+
+/// The model fitted to the quick and laptop campaigns (docs/performance.md, "The dry-run's
+/// cost model"); CostModel{} is the unfitted one.
+CostModel calibrated_cost_model();
+
+/// One stage's expected length: its steps, the strain along its most loaded axis, and its
+/// check interval [steps] (0 for a stage without steps).
+struct StageLength {
+  StageKind kind = StageKind::none;
+  double steps = 0.0, strain = 0.0;
+  std::int64_t check_interval = 0;
+  /// The relaxation an isotropic stage ends with (relax_after): its kind and its steps, which
+  /// steps includes.
+  StageKind relax_after = StageKind::none;
+  double relax_after_steps = 0.0;
+};
+
+/// Calls visit(stage index, length, solid fraction after the stage, time step [s]) for each
+/// stage of a job that starts at start_solid_fraction (ignored when it inserts its grains).
+void walk_stages(const core::Job& job, double start_solid_fraction, const CostModel& model,
+                 const std::function<void(std::size_t, const StageLength&, double, double)>& visit);
+
+/// The solid fraction above which a packing at friction μ is jammed (the model's).
+double jamming_solid_fraction(double friction, const CostModel& model);
 
 /// N = round(φ_0·L³/V_grain) of an insertion.
 std::int64_t inserted_grains(const core::InsertStage& stage, const core::Material& material);
@@ -28,20 +85,19 @@ std::int64_t inserted_grains(const core::InsertStage& stage, const core::Materia
 /// stable limit of two grains.
 double planned_time_step(const core::Job& job);
 
-/// Expected steps of a job that starts at solid fraction start_solid_fraction (ignored when the
-/// job inserts its own grains): shear to its minimum axial strain, compressions to their first
-/// target, relaxations at the model's count.
+/// Expected steps of a job that starts at start_solid_fraction (ignored when the job inserts
+/// its own grains).
 double estimated_steps(const core::Job& job, double start_solid_fraction,
-                       const CostModel& model = {});
+                       const CostModel& model = calibrated_cost_model());
 
 /// The solid fraction a job is expected to end at (what a job starting from its specimen
 /// starts at).
 double estimated_final_solid_fraction(const core::Job& job, double start_solid_fraction,
-                                      const CostModel& model = {});
+                                      const CostModel& model = calibrated_cost_model());
 
 /// Rows a job is expected to record: two per stage, and the rows its recording intervals ask for
 /// along the expected length of each stage, at most one per check.
 double estimated_rows(const core::Job& job, double start_solid_fraction,
-                      const CostModel& model = {});
+                      const CostModel& model = calibrated_cost_model());
 
 }  // namespace jam::campaign

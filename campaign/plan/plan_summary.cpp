@@ -1,12 +1,28 @@
 #include "plan/plan_summary.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
-
-#include "plan/cost_estimate.hpp"
+#include <functional>
 
 namespace jam::campaign {
 
 namespace {
+
+// The store's size, from the quick campaign's store (25 jobs, 2546 rows, 5148 saved grains:
+// 3.38 MB; docs/performance.md): a saved grain is 224 bytes of complete state and its H5MD
+// copy; a row 20 quantities in chunked, checksummed datasets; a job its group, its datasets'
+// headers and chunk indices, its description and outcomes.
+constexpr double store_bytes_per_job = 5.5e4;
+constexpr double store_bytes_per_row = 165.0;
+constexpr double store_bytes_per_saved_grain = 300.0;
+constexpr double store_bytes_fixed = 5.0e4;
+
+// The sbatch line's time limit: the simulated wall time with this margin, plus the lead of the
+// time-limit warning and a start-up; and the longest allocation it asks for.
+constexpr double time_limit_margin = 1.25;
+constexpr double time_limit_extra_seconds = 600.0;
+constexpr double longest_allocation_seconds = 24.0 * 3600.0;
 
 std::string format(const char* pattern, auto... values) {
   char line[512];
@@ -24,24 +40,120 @@ std::string duration(double seconds) {
   return format("%.1f h", seconds / 3600.0);
 }
 
+std::string describe(const PlannedJob& job) {
+  return "job " + std::to_string(job.index) + " (" + job.set + " " + std::to_string(job.set_index) +
+         ")";
+}
+
+// "[D-]HH:MM:00", Slurm's --time.
+std::string slurm_time(double seconds) {
+  const auto minutes = static_cast<long long>(std::ceil(seconds / 60.0));
+  const long long days = minutes / 1440, hours = minutes % 1440 / 60, rest = minutes % 60;
+  return days > 0 ? format("%lld-%02lld:%02lld:00", days, hours, rest)
+                  : format("%02lld:%02lld:00", hours, rest);
+}
+
 /// A set's estimated particle-steps and its largest specimen.
 struct SetCost {
   double particle_steps = 0.0;
   std::int64_t grains = 0;
 };
 
-SetCost set_cost(const CampaignPlan& plan, const JobSet& set) {
+SetCost set_cost(const CampaignPlan& plan, const PlanEstimate& estimate, const JobSet& set) {
   SetCost cost;
   for (const std::size_t k : set.jobs) {
-    cost.particle_steps += plan.jobs[k].estimated_steps * static_cast<double>(plan.jobs[k].grains);
+    cost.particle_steps += estimate.job_steps[k] * static_cast<double>(plan.jobs[k].grains);
     cost.grains = std::max(cost.grains, plan.jobs[k].grains);
   }
   return cost;
 }
 
+// Expected steps and rows of every job under the model; a job that starts from another's
+// specimen starts at that job's expected final solid fraction.
+void estimate_jobs(const CampaignPlan& plan, PlanEstimate& e) {
+  const std::size_t n = plan.jobs.size();
+  std::vector<double> final_phi(n, -1.0);
+  const std::function<double(std::size_t)> start_phi = [&](std::size_t k) {
+    const auto& source = plan.jobs[k].source;
+    if (!source) {
+      return 0.0;
+    }
+    if (final_phi[source->job] < 0.0) {
+      final_phi[source->job] =
+          estimated_final_solid_fraction(plan.jobs[source->job].job, start_phi(source->job),
+                                         e.model);
+    }
+    return final_phi[source->job];
+  };
+  e.job_steps.resize(n);
+  e.job_seconds.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const PlannedJob& job = plan.jobs[k];
+    const double phi = start_phi(k);
+    e.job_steps[k] = estimated_steps(job.job, phi, e.model);
+    const double particle_steps = e.job_steps[k] * static_cast<double>(job.grains);
+    e.job_seconds[k] = particle_steps / e.model.particle_steps_per_second;
+    e.particle_steps += particle_steps;
+    const auto saves = std::count_if(job.job.stages.begin(), job.job.stages.end(), [](auto& s) {
+      return std::holds_alternative<core::SaveStage>(s);
+    });
+    e.store_bytes += store_bytes_per_job +
+                     store_bytes_per_row * estimated_rows(job.job, phi, e.model) +
+                     store_bytes_per_saved_grain * static_cast<double>(saves * job.grains);
+  }
+  e.core_seconds = e.particle_steps / e.model.particle_steps_per_second;
+}
+
 }  // namespace
 
-void print_plan_summary(std::ostream& out, const CampaignPlan& plan, int ranks, bool list_jobs) {
+PlanEstimate estimate_plan(const CampaignPlan& plan, const CostModel& model,
+                           const PlanRequest& request) {
+  PlanEstimate e;
+  e.request = request;
+  e.model = model;
+  estimate_jobs(plan, e);
+  e.store_bytes += store_bytes_fixed;
+  e.shape = plan_shape(plan, e.job_seconds);
+  e.on_ranks = forecast_schedule(plan, e.job_seconds, std::max(request.ranks, 1));
+  // The fewest ranks that finish as soon as unlimited ones (those run at most most_running
+  // jobs at once).
+  const int all = static_cast<int>(std::max<std::size_t>(plan.jobs.size(), 1));
+  const ScheduleForecast unlimited = forecast_schedule(plan, e.job_seconds, all);
+  int low = 1, high = static_cast<int>(std::max<std::size_t>(unlimited.most_running, 1));
+  while (low < high) {
+    const int middle = (low + high) / 2;
+    if (forecast_schedule(plan, e.job_seconds, middle).wall_seconds <=
+        unlimited.wall_seconds * (1.0 + 1e-9)) {
+      high = middle;
+    } else {
+      low = middle + 1;
+    }
+  }
+  e.useful_ranks = static_cast<std::size_t>(low);
+  for (int ranks = 1;; ranks *= 2) {
+    const int r = std::min(ranks, static_cast<int>(e.useful_ranks));
+    e.by_ranks.push_back(forecast_schedule(plan, e.job_seconds, r));
+    if (r == static_cast<int>(e.useful_ranks)) {
+      break;
+    }
+  }
+  const int cores = request.cores > 0 ? request.cores : static_cast<int>(e.useful_ranks);
+  e.sbatch_ranks = std::clamp(cores, 1, static_cast<int>(e.useful_ranks));
+  const double wall = forecast_schedule(plan, e.job_seconds, e.sbatch_ranks).wall_seconds;
+  const double needed = wall * time_limit_margin + time_limit_extra_seconds;
+  e.sbatch_links = static_cast<int>(std::ceil(needed / longest_allocation_seconds));
+  e.sbatch_seconds = std::min(needed, longest_allocation_seconds);
+  e.sbatch = format("sbatch --ntasks=%d --time=%s slurm/jamcampaign.sbatch %s %s",
+                    e.sbatch_ranks, slurm_time(e.sbatch_seconds).c_str(),
+                    request.campaign_path.c_str(), request.store_path.c_str());
+  if (e.sbatch_links > 1) {
+    e.sbatch = format("JAMCAMPAIGN_MAX_RESUBMITS=%d ", std::max(e.sbatch_links, 20)) + e.sbatch;
+  }
+  return e;
+}
+
+void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanEstimate& e,
+                        bool list_jobs) {
   if (list_jobs) {
     out << format("%6s  %-20s %5s  %-16s %7s %12s  %s\n", "job", "set", "#", "hash", "N",
                   "est. steps", "parameters");
@@ -52,54 +164,92 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, int ranks, 
       }
       out << format("%6zu  %-20s %5zu  %-16s %7lld %12.3g  %s\n", job.index, job.set.c_str(),
                     job.set_index, job.hash.c_str(), static_cast<long long>(job.grains),
-                    job.estimated_steps, parameters.c_str());
+                    e.job_steps[job.index], parameters.c_str());
     }
   }
-  double total = 0.0;
+  const double rate = e.model.particle_steps_per_second;
   out << "campaign " << plan.name << " (" << plan.source_file << ", hash " << plan.hash
       << "): " << plan.jobs.size() << " jobs in " << plan.sets.size() << " sets\n";
   for (const auto& set : plan.sets) {
-    const SetCost cost = set_cost(plan, set);
-    total += cost.particle_steps;
+    const SetCost cost = set_cost(plan, e, set);
     out << format("  %-20s %5zu jobs, N up to %7lld, %10.3g particle-steps, %s of one core\n",
                   set.name.c_str(), set.jobs.size(), static_cast<long long>(cost.grains),
-                  cost.particle_steps,
-                  duration(cost.particle_steps / measured_particle_steps_per_second).c_str());
+                  cost.particle_steps, duration(cost.particle_steps / rate).c_str());
   }
-  const double core_seconds = total / measured_particle_steps_per_second;
-  out << format("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s", total,
-                core_seconds / 3600.0, measured_particle_steps_per_second);
-  if (ranks > 1) {
-    out << format("; about %s on %d worker%s", duration(core_seconds / (ranks - 1)).c_str(),
-                  ranks - 1, ranks > 2 ? "s" : "");
+  out << format("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s\n",
+                e.particle_steps, e.core_seconds / 3600.0, rate);
+  if (plan.jobs.empty()) {
+    return;
   }
-  out << "\n  (relaxations counted at 2e5 steps, compressions to a target p' as ending at "
-         "phi = 0.64, shear to its minimum strain: a rough guide)\n";
+  std::string path;
+  for (const std::size_t k : e.shape.critical_path) {
+    path += (path.empty() ? "" : " -> ") + std::to_string(k);
+  }
+  out << "  plan: " << e.shape.ready_at_start << " jobs ready at the start; longest "
+      << describe(plan.jobs[e.shape.longest_job]) << ", " << duration(e.shape.longest_job_seconds)
+      << "; critical path (jobs " << path << ") " << duration(e.shape.critical_path_seconds)
+      << ": no number of ranks finishes sooner\n";
+  out << "  wall time (list scheduling, longest ready job first):";
+  for (const ScheduleForecast& f : e.by_ranks) {
+    out << " " << f.workers << (f.workers > 1 ? " ranks " : " rank ") << duration(f.wall_seconds)
+        << (&f == &e.by_ranks.back() ? "" : ",");
+  }
+  out << "; more than " << e.useful_ranks << " ranks would wait idle\n";
+  out << format("  on %d rank%s: about %s, its workers %.0f %% busy\n", e.on_ranks.workers,
+                e.on_ranks.workers > 1 ? "s" : "", duration(e.on_ranks.wall_seconds).c_str(),
+                100.0 * e.on_ranks.busy_fraction);
+  out << format("  store: about %.3g MB\n", e.store_bytes / 1e6);
+  out << "  sbatch (" << (e.request.cores > 0 ? "at most " + std::to_string(e.request.cores) +
+                                                    " cores"
+                                              : std::string("as many cores as help"))
+      << (e.sbatch_links > 1 ? ", a chain of " + std::to_string(e.sbatch_links) + " allocations"
+                             : std::string())
+      << "): " << e.sbatch << "\n";
 }
 
-nlohmann::json plan_summary_json(const CampaignPlan& plan) {
+nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e) {
+  const double rate = e.model.particle_steps_per_second;
   nlohmann::json sets = nlohmann::json::array();
-  double total = 0.0;
   for (const auto& set : plan.sets) {
-    const SetCost cost = set_cost(plan, set);
-    total += cost.particle_steps;
-    sets.push_back(
-        {{"name", set.name},
-         {"jobs", set.jobs.size()},
-         {"largest_grains", cost.grains},
-         {"particle_steps", cost.particle_steps},
-         {"core_hours", cost.particle_steps / measured_particle_steps_per_second / 3600.0}});
+    const SetCost cost = set_cost(plan, e, set);
+    sets.push_back({{"name", set.name},
+                    {"jobs", set.jobs.size()},
+                    {"largest_grains", cost.grains},
+                    {"particle_steps", cost.particle_steps},
+                    {"core_hours", cost.particle_steps / rate / 3600.0}});
   }
+  nlohmann::json by_ranks = nlohmann::json::object();
+  for (const ScheduleForecast& f : e.by_ranks) {
+    by_ranks[std::to_string(f.workers)] = f.wall_seconds / 3600.0;
+  }
+  const CostModel& m = e.model;
   return {{"campaign", plan.name},
           {"hash", plan.hash},
           {"file", plan.source_file},
           {"jobs", plan.jobs.size()},
-          {"particle_steps", total},
-          {"core_hours", total / measured_particle_steps_per_second / 3600.0},
-          {"particle_steps_per_second", measured_particle_steps_per_second},
+          {"particle_steps", e.particle_steps},
+          {"core_hours", e.core_seconds / 3600.0},
+          {"particle_steps_per_second", rate},
+          {"jobs_ready_at_start", e.shape.ready_at_start},
+          {"longest_job", e.shape.longest_job},
+          {"longest_job_hours", e.shape.longest_job_seconds / 3600.0},
+          {"critical_path", e.shape.critical_path},
+          {"critical_path_hours", e.shape.critical_path_seconds / 3600.0},
+          {"ranks", e.on_ranks.workers},
+          {"wall_hours", e.on_ranks.wall_seconds / 3600.0},
+          {"wall_hours_by_ranks", by_ranks},
+          {"useful_ranks", e.useful_ranks},
+          {"store_bytes", e.store_bytes},
+          {"sbatch", e.sbatch},
+          {"cost_model",
+           {{"relax_balance_steps", m.relax_balance_steps},
+            {"relax_gas_fraction", m.relax_gas_fraction},
+            {"compression_factor", m.compression_factor},
+            {"expansion_factor", m.expansion_factor},
+            {"shear_factor", m.shear_factor}}},
           {"basis",
-           "relaxations counted at 2e5 steps, compressions to a target p' as ending at phi = "
-           "0.64, shear to its minimum strain: a rough guide"},
+           "job lengths: relaxations by what ends them, loading along its strain path, fitted "
+           "to measured campaigns; wall times: the scheduler simulated on the ranks"},
           {"sets", sets}};
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Runs a campaign over the ranks of an MPI communicator: rank 0 is the master (it owns the
-/// store, hands out ready jobs and records results), the others run jobs; a single rank does
-/// both. Resumes whatever an earlier run of the same campaign left.
+/// Runs a campaign over the ranks of an MPI communicator: every rank runs jobs, and rank 0's
+/// main thread is also the master (it owns the store, hands out ready jobs and records
+/// results) while a second thread of rank 0 runs its jobs. Resumes whatever an earlier run of
+/// the same campaign left.
 
 #include <mpi.h>
 
@@ -28,7 +29,9 @@ enum ExitStatus : int {
   error = 4,  ///< the store could not be written, or another error outside any job
 };
 
-/// Runs the campaign on every rank of comm (collective). Returns the exit status on every rank.
+/// Runs the campaign on every rank of comm (collective; MPI initialised with at least
+/// MPI_THREAD_FUNNELED, MPI called from the main thread only). Returns the exit status on
+/// every rank.
 int run_campaign(const CampaignPlan& plan, const RunOptions& options, MPI_Comm comm);
 
 }  // namespace jam::campaign

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <initializer_list>
 
@@ -9,11 +10,13 @@ namespace jam::campaign {
 
 namespace {
 
-volatile std::sig_atomic_t interrupted = 0;
+// Set in a signal handler on whichever thread the signal lands, read by the others.
+std::atomic<bool> interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler needs a lock-free flag");
 pid_t launcher = 0;
 
 extern "C" void on_interrupt(int) {
-  interrupted = 1;
+  interrupted.store(true);
 }
 
 }  // namespace
@@ -29,7 +32,7 @@ void catch_interrupts() {
 }
 
 bool interrupt_requested() {
-  return interrupted != 0;
+  return interrupted.load();
 }
 
 void remember_launcher() {

@@ -55,8 +55,9 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
                       const ExecutionControl& control) {
   const PlannedJob& job = plan.jobs.at(index);
   const auto begin = Clock::now();
-  const auto seconds_since = [](Clock::time_point t) {
-    return std::chrono::duration<double>(Clock::now() - t).count();
+  double earlier_seconds = 0.0;  // of earlier runs, up to the checkpoint this one resumes
+  const auto wall_seconds = [&] {
+    return earlier_seconds + std::chrono::duration<double>(Clock::now() - begin).count();
   };
   Execution execution;
   const std::filesystem::path checkpoint = files.checkpoint(job.hash);
@@ -73,6 +74,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     if (resumed) {
       runner.emplace(job.job, *resumed);
       execution.resumed = true;
+      earlier_seconds = files.earlier_wall_seconds(job.hash);
     } else if (job.source) {
       runner.emplace(job.job, job_file("starting specimen",
                                        [&] { return source_specimen(plan, job, files); }));
@@ -84,9 +86,11 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     while (!runner->run(slice)) {
       steps = runner->result().steps;
       const bool stop = control.stop_requested && control.stop_requested();
-      if (stop || seconds_since(last_checkpoint) >= control.checkpoint_seconds) {
+      if (stop || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >=
+                      control.checkpoint_seconds) {
         job_file("checkpoint", [&] {
           core::write_job_state_file(checkpoint.string(), saved(*runner, job));
+          files.write_earlier_wall_seconds(job.hash, wall_seconds());
           return 0;
         });
         last_checkpoint = Clock::now();
@@ -94,7 +98,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       if (stop) {
         execution.end = ExecutionEnd::interrupted;
         execution.steps = steps;
-        execution.wall_seconds = seconds_since(begin);
+        execution.wall_seconds = wall_seconds();
         return execution;
       }
     }
@@ -108,6 +112,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       return 0;
     });
     std::filesystem::remove(checkpoint);
+    files.forget_earlier_runs(job.hash);
     execution.end = ExecutionEnd::done;
   } catch (const JobFileError&) {
     throw;
@@ -115,15 +120,16 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     execution.end = ExecutionEnd::failed;
     execution.failure = e.what();
     execution.steps = steps;
-    execution.wall_seconds = seconds_since(begin);
+    execution.wall_seconds = wall_seconds();
     job_file("failure record", [&] {
       files.write_failure(job.hash, {execution.failure, execution.wall_seconds, steps});
       return 0;
     });
     std::filesystem::remove(checkpoint);
+    files.forget_earlier_runs(job.hash);
     return execution;
   }
-  execution.wall_seconds = seconds_since(begin);
+  execution.wall_seconds = wall_seconds();
   return execution;
 }
 

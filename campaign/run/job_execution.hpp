@@ -28,7 +28,7 @@ enum class ExecutionEnd { done, failed, interrupted };
 struct Execution {
   ExecutionEnd end = ExecutionEnd::done;
   std::string failure;        ///< the reason, when failed
-  double wall_seconds = 0.0;  ///< [s] of this run
+  double wall_seconds = 0.0;  ///< [s] of every run of the job (earlier ones up to their checkpoints)
   std::int64_t steps = 0;     ///< of the whole job so far
   std::string outcome;        ///< the last stage's outcome, when done
   bool resumed = false;       ///< started from a checkpoint

@@ -1,14 +1,12 @@
 #include "run/job_files.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "protocol/job_state_file.hpp"
+#include "run/atomic_file.hpp"
 #include "run/set_aside.hpp"
 
 namespace jam::campaign {
@@ -27,6 +25,36 @@ std::filesystem::path JobFiles::result(const std::string& hash) const {
 
 std::filesystem::path JobFiles::failure(const std::string& hash) const {
   return folder_ / (hash + ".failed.json");
+}
+
+std::filesystem::path JobFiles::status() const {
+  return folder_ / "status.json";
+}
+
+double JobFiles::earlier_wall_seconds(const std::string& hash) const {
+  std::ifstream in(earlier_runs(hash));
+  if (!in) {
+    return 0.0;
+  }
+  try {
+    return nlohmann::json::parse(in).at("wall_seconds").get<double>();
+  } catch (const std::exception&) {
+    return 0.0;  // a record cut short by a kill: only the reported wall time is affected
+  }
+}
+
+void JobFiles::write_earlier_wall_seconds(const std::string& hash, double seconds) const {
+  write_file_atomically(earlier_runs(hash),
+                        nlohmann::json{{"wall_seconds", seconds}}.dump() + "\n",
+                        "wall-time record");
+}
+
+void JobFiles::forget_earlier_runs(const std::string& hash) const {
+  std::filesystem::remove(earlier_runs(hash));
+}
+
+std::filesystem::path JobFiles::earlier_runs(const std::string& hash) const {
+  return folder_ / (hash + ".runs.json");
 }
 
 std::optional<core::JobState> JobFiles::read_job_state(const std::filesystem::path& file,
@@ -49,21 +77,13 @@ std::optional<core::JobState> JobFiles::read_job_state(const std::filesystem::pa
 }
 
 void JobFiles::write_failure(const std::string& hash, const JobFailure& failure) const {
-  const std::filesystem::path path = this->failure(hash);
-  const std::filesystem::path temporary = path.string() + ".tmp";
-  const std::string text = nlohmann::json{{"reason", failure.reason},
-                                          {"wall_seconds", failure.wall_seconds},
-                                          {"steps", failure.steps}}
-                               .dump() +
-                           "\n";
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const bool written = fd >= 0 &&
-                       ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) &&
-                       ::fsync(fd) == 0;
-  if ((fd >= 0 && ::close(fd) != 0) || !written) {
-    throw std::runtime_error(temporary.string() + ": cannot write the failure record");
-  }
-  std::filesystem::rename(temporary, path);
+  write_file_atomically(this->failure(hash),
+                        nlohmann::json{{"reason", failure.reason},
+                                       {"wall_seconds", failure.wall_seconds},
+                                       {"steps", failure.steps}}
+                                .dump() +
+                            "\n",
+                        "failure record");
 }
 
 JobFailure JobFiles::read_failure(const std::string& hash) const {

@@ -32,6 +32,16 @@ class JobFiles {
   std::filesystem::path result(const std::string& hash) const;
   /// A failed job's reason (JSON).
   std::filesystem::path failure(const std::string& hash) const;
+  /// The master's progress snapshot (JSON), read by jamcampaign --status.
+  std::filesystem::path status() const;
+
+  /// Wall time [s] that earlier runs of a checkpointed job spent up to its checkpoint (0 when
+  /// it has none).
+  double earlier_wall_seconds(const std::string& hash) const;
+  /// Records the wall time [s] a job has spent up to the checkpoint just written.
+  void write_earlier_wall_seconds(const std::string& hash, double seconds) const;
+  /// Drops that record (the job has ended).
+  void forget_earlier_runs(const std::string& hash) const;
 
   /// The job state in file (a checkpoint or a result) when it reads whole and belongs to the job
   /// of this hash. Otherwise (damaged, cut short, another job's) the file is set aside in the
@@ -48,6 +58,7 @@ class JobFiles {
   void remove_all() const;
 
  private:
+  std::filesystem::path earlier_runs(const std::string& hash) const;
   std::filesystem::path folder_;
 };
 

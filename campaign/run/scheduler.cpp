@@ -37,23 +37,21 @@ Scheduler::Scheduler(const CampaignPlan& plan, const std::vector<JobStatus>& sta
   }
   for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
     if (state_[k] == State::failed) {
-      for (const std::size_t d : dependants_[k]) {
-        fail(d, "its starting specimen's job " + std::to_string(k) + " failed");
-      }
+      block_dependants(k);
     }
   }
 }
 
-void Scheduler::fail(std::size_t job, const std::string& reason) {
-  if (state_[job] != State::pending) {
-    return;
-  }
-  state_[job] = State::failed;
-  --pending_;
-  ++failed_;
-  blocked_.push_back({job, reason});
-  for (const std::size_t d : dependants_[job]) {
-    fail(d, "its starting specimen's job " + std::to_string(job) + " failed");
+void Scheduler::block_dependants(std::size_t failed) {
+  for (const std::size_t d : dependants_[failed]) {
+    if (state_[d] != State::pending) {
+      continue;
+    }
+    state_[d] = State::failed;
+    --pending_;
+    ++failed_;
+    blocked_.push_back({d, "its starting specimen's job " + std::to_string(failed) + " failed"});
+    block_dependants(d);
   }
 }
 
@@ -86,9 +84,7 @@ void Scheduler::finish(std::size_t job, JobStatus status) {
   }
   state_[job] = State::failed;
   ++failed_;
-  for (const std::size_t d : dependants_[job]) {
-    fail(d, "its starting specimen's job " + std::to_string(job) + " failed");
-  }
+  block_dependants(job);
 }
 
 void Scheduler::requeue(std::size_t job) {

@@ -42,7 +42,8 @@ class Scheduler {
 
  private:
   enum class State { pending, running, done, failed };
-  void fail(std::size_t job, const std::string& reason);
+  // Fails every pending job that starts, directly or not, from the failed job.
+  void block_dependants(std::size_t failed);
   const CampaignPlan& plan_;
   std::vector<State> state_;
   std::vector<std::vector<std::size_t>> dependants_;

@@ -9,7 +9,8 @@ namespace {
 
 TEST(PlanSummary, TheJsonEstimateAddsUpItsSetsAndConvertsAtItsThroughput) {
   const CampaignPlan plan = read_campaign_file(std::string(JAM_SHIPPED_CAMPAIGNS) + "/quick.json");
-  const nlohmann::json summary = plan_summary_json(plan);
+  const nlohmann::json summary =
+      plan_summary_json(plan, estimate_plan(plan, calibrated_cost_model(), {}));
   EXPECT_EQ(summary["campaign"], "quick");
   EXPECT_EQ(summary["jobs"], plan.jobs.size());
   double by_hand = 0.0;
