@@ -43,3 +43,6 @@ target_link_libraries(jam_campaign PUBLIC jam::job MPI::MPI_CXX HDF5::HDF5 Threa
 
 add_executable(jamcampaign jamcampaign.cpp)
 target_link_libraries(jamcampaign PRIVATE jam::campaign jam::cli)
+
+# mpirun with jamcampaign's exit statuses on SIGINT and SIGTERM (see the script).
+configure_file(jamcampaign-mpirun ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/jamcampaign-mpirun COPYONLY)

@@ -51,3 +51,16 @@ add_test(NAME campaign.damaged_job_files_heal
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/heal_test.sh $<TARGET_FILE:jamcampaign>
                  $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
 set_tests_properties(campaign.damaged_job_files_heal PROPERTIES TIMEOUT 180 LABELS mpi)
+
+# Exit statuses: usage errors 2 in every binary, SIGINT/SIGTERM 3 (one rank, jamcampaign-mpirun),
+# another campaign's store refused with 2 and no MPI_Abort.
+add_test(NAME campaign.exit_statuses
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/exit_status_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.exit_statuses PROPERTIES TIMEOUT 300 LABELS mpi)
+
+# Watching a run: jamcampaign --status on a running, a stopped and a complete campaign.
+add_test(NAME campaign.status_of_a_running_campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/status_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
+set_tests_properties(campaign.status_of_a_running_campaign PROPERTIES TIMEOUT 240 LABELS mpi)

@@ -46,9 +46,11 @@ for damage in flip cut; do
   echo "ok: a checkpoint damaged ($damage) is set aside and its job restarted, same numbers"
 done
 
-# Both dense specimens finished (their results are what the shear job starts from), the shear
-# not yet: damage their results.
-interrupt result.h5 "[ \$(grep -c '^\[done\] job [23] (dense' result.h5.log) -eq 2 ]"
+# The dense specimen the shear job starts from finished, the shear not yet (it is handed out
+# next, being the longest ready job): damage the results.
+source=$("$jamcampaign" "$campaign" --dry-run | grep -o "from job [0-9]*" | head -1 | awk '{print $3}')
+[ -n "$source" ] || fail "no job starts from another in the dry-run's listing"
+interrupt result.h5 "grep -q '^\[done\] job $source ' result.h5.log"
 grep -q "^\[done\] job 4 " result.h5.log && fail "the shear job finished before the interruption"
 for result in result.h5.jobs/*.result; do
   flip_byte "$result"

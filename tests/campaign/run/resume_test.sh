@@ -38,7 +38,13 @@ for attempt in $(seq 1 40); do
   setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store killed.h5 \
     --checkpoint-seconds 0.05 >> killed.log 2>&1 &
   leader=$!
-  sleep "0.$((RANDOM % 9 + 3))"
+  # A random moment once the master has accepted the store (start-up is slow on a loaded
+  # machine, and a kill before it proves nothing).
+  for wait in $(seq 1 200); do
+    [ -e killed.h5.jobs ] || ! kill -0 "$leader" 2>/dev/null && break
+    sleep 0.05
+  done
+  sleep "0.$((RANDOM % 9 + 1))"
   if kill -0 "$leader" 2>/dev/null; then
     kill_session "$leader"
     kills=$((kills + 1))

@@ -1,0 +1,77 @@
+#!/bin/bash
+# Exit statuses are the same under mpirun as with one rank:
+#  1. a usage error is status 2 in every binary (not CLI11's 105-114), printed once;
+#  2. SIGINT and SIGTERM end a run with status 3 (every running job checkpointed) with one
+#     rank, and through jamcampaign-mpirun with two; the same command completes it;
+#  3. a store of another campaign is refused with status 2, a message, no MPI_Abort banner and
+#     nothing written beside it.
+# Usage: exit_status_test.sh BIN_FOLDER CAMPAIGN.json
+set -u
+bin=$(realpath "$1") campaign=$(realpath "$2")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+expect() {  # expect STATUS COMMAND...: runs it (60 s at most) into out.log
+  local want=$1 status
+  shift
+  timeout 60 "$@" > out.log 2>&1; status=$?
+  [ "$status" -eq "$want" ] || fail "$* gave status $status, not $want: $(tail -3 out.log)"
+}
+
+for binary in jamcampaign jamjob jamanalyze jambench; do
+  expect 2 "$bin/$binary" --no-such-option
+  grep -q "Run with --help" out.log || fail "$binary: no usage message"
+  expect 0 "$bin/$binary" --help
+done
+expect 2 "$bin/jamcampaign"                               # no campaign file
+expect 2 "$bin/jamcampaign" "$campaign" --status x.h5     # two requests
+expect 2 "$bin/jamcampaign" "$campaign" --cores 4         # a planning option without --dry-run
+expect 2 "$bin/jamcampaign" "$campaign" --checkpoint-seconds x
+expect 2 "$bin/jamjob"                                    # no job file
+expect 2 "$bin/jambench" --steps 10                       # no packing
+expect 2 "$bin/jamcampaign-mpirun"
+expect 2 mpirun -n 2 "$bin/jamcampaign" --no-such-option
+[ "$(grep -c "no-such-option" out.log)" -eq 1 ] || fail "2 ranks printed the usage error more than once"
+[ -e "$(basename "$campaign" .json).h5" ] && fail "a usage error wrote a store"
+echo "ok: usage errors end with status 2 in every binary, printed once under mpirun"
+
+# interrupt SIGNAL NAME COMMAND...: starts the run, signals it once a job is under way, expects 3.
+interrupt() {
+  local signal=$1 name=$2 leader status
+  shift 2
+  # Job control on: a background job of a script would otherwise ignore SIGINT from its start
+  # (and a shell script, the wrapper, could not trap it), unlike a command run from a terminal.
+  set -m
+  "$@" "$campaign" --store "$name.h5" --checkpoint-seconds 0.1 > "$name.log" 2>&1 &
+  leader=$!
+  set +m
+  for wait in $(seq 1 600); do
+    compgen -G "$name.h5.jobs/*.jobstate" > /dev/null && break
+    sleep 0.05
+  done
+  kill "-$signal" "$leader"
+  wait "$leader"; status=$?
+  [ "$status" -eq 3 ] || fail "SIG$signal to $* gave status $status, not 3: $(tail -5 "$name.log")"
+  grep -q "\[interrupted\]" "$name.log" || fail "SIG$signal to $*: no job checkpointed"
+  "$bin/jamcampaign" "$campaign" --store "$name.h5" > "$name-resumed.log" 2>&1 ||
+    fail "resume after SIG$signal: $(tail -5 "$name-resumed.log")"
+  grep -q "(resumed)" "$name-resumed.log" || fail "after SIG$signal no job resumed from its checkpoint"
+}
+interrupt INT one-rank-int "$bin/jamcampaign"
+interrupt TERM one-rank-term "$bin/jamcampaign"
+interrupt INT two-ranks-int "$bin/jamcampaign-mpirun" 2
+interrupt TERM two-ranks-term "$bin/jamcampaign-mpirun" 2
+echo "ok: SIGINT and SIGTERM end with status 3 on one rank and through jamcampaign-mpirun on two"
+
+sed 's/"seed": 7/"seed": 8/' "$campaign" > other.json
+cp one-rank-int.h5 other.h5
+expect 2 mpirun -n 2 "$bin/jamcampaign" other.json --store other.h5
+grep -q "holds campaign" out.log || fail "no message naming the other campaign: $(cat out.log)"
+grep -qi "MPI_ABORT" out.log && fail "a refusal printed MPI_Abort's banner: $(cat out.log)"
+cmp -s one-rank-int.h5 other.h5 || fail "the refused store was modified"
+for beside in other.h5.lock other.h5.jobs other.h5.writing; do
+  [ -e "$beside" ] && fail "a refusal left $beside"
+done
+echo "ok: another campaign's store refused with status 2, no MPI_Abort, nothing beside it"

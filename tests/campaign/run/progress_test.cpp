@@ -1,0 +1,54 @@
+#include "run/progress.hpp"
+
+#include <gtest/gtest.h>
+
+namespace jam::campaign {
+namespace {
+
+TEST(Progress, TheSnapshotReadsBackAsWritten) {
+  Progress p;
+  p.campaign = "laptop";
+  p.hash = "0123456789abcdef";
+  p.host = "node7";
+  p.pid = 4242;
+  p.workers = 2;
+  p.running = false;
+  p.started = 1.8e9;
+  p.updated = 1.8e9 + 60.0;
+  p.status_seconds = 5.0;
+  p.jobs = 10;
+  p.done = 4;
+  p.running_jobs = 2;
+  p.failed = 1;
+  p.remaining = 3;
+  p.running_list = {{7, "job 7 (dense 1)", 0, 1.8e9 + 30.0}, {8, "job 8 (dense 2)", 1, 1.8e9}};
+  p.failures = {"job 3 (compression 3): blow-up"};
+  p.particle_steps_this_run = 1e9;
+  p.worker_seconds_this_run = 80.0;
+  p.particle_steps_per_second = 1.25e7;
+  p.throughput_measured = true;
+  p.remaining_particle_steps = 5e8;
+  p.seconds_left = 20.0;
+  const Progress q = progress_from_json(nlohmann::json::parse(to_json(p).dump()));
+  EXPECT_EQ(to_json(q), to_json(p));
+  ASSERT_EQ(q.running_list.size(), 2u);
+  EXPECT_EQ(q.running_list[1].rank, 1);
+  EXPECT_EQ(q.failures, p.failures);
+}
+
+TEST(Progress, ASnapshotWithoutItsCountsIsRefused) {
+  nlohmann::json j = to_json(Progress{});
+  j.erase("jobs");
+  EXPECT_THROW(progress_from_json(j), nlohmann::json::exception);
+}
+
+TEST(Progress, LocalTimeIsADateAndATime) {
+  const std::string t = local_time(unix_seconds());
+  ASSERT_EQ(t.size(), 19u);
+  EXPECT_EQ(t[4], '-');
+  EXPECT_EQ(t[10], ' ');
+  EXPECT_EQ(t[13], ':');
+}
+
+}  // namespace
+}  // namespace jam::campaign

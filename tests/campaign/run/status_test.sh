@@ -1,0 +1,55 @@
+#!/bin/bash
+# Watching a run: status lines carry a timestamp; jamcampaign --status STORE, read-only, reports a
+# running campaign (done, running, failed, remaining, throughput, time left), one stopped before
+# its end, and a complete one; a resumed job's wall time counts its earlier run.
+# Usage: status_test.sh BIN_FOLDER CAMPAIGN.json
+set -u
+bin=$(realpath "$1") campaign=$(realpath "$2")
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+fail() { echo "FAIL: $*"; exit 1; }
+status() { "$bin/jamcampaign" --status store.h5 > status.log 2>&1 || fail "--status failed: $(cat status.log)"; }
+
+"$bin/jamcampaign-mpirun" 2 "$campaign" --store store.h5 --status-seconds 0.2 \
+  --checkpoint-seconds 0.1 > run.log 2>&1 &
+leader=$!
+for wait in $(seq 1 600); do
+  compgen -G "store.h5.jobs/*.jobstate" > /dev/null && break
+  sleep 0.05
+done
+sleep 0.3
+status
+cat status.log
+grep -q "running on 2 workers" status.log || fail "a running campaign not reported running"
+grep -Eq "[0-9]+ done, [0-9]+ running, 0 failed, [0-9]+ remaining of 5 jobs" status.log ||
+  fail "no job counts"
+grep -q "running: job [0-9]* (.*) on rank [01] for" status.log || fail "no running job listed"
+grep -q "particle-steps/s per worker" status.log || fail "no throughput"
+grep -q " left" status.log || fail "no time left"
+kill -USR1 "$leader"
+wait "$leader"; code=$?
+[ "$code" -eq 3 ] || fail "the stopped run gave status $code, not 3"
+grep -Eq "^[0-9]{4}-[0-9]{2}-[0-9]{2} [0-9]{2}:[0-9]{2}:[0-9]{2} status: " run.log ||
+  fail "status lines without a timestamp: $(grep status: run.log | head -2)"
+after=$(sha256sum < store.h5)
+status
+grep -q "stopped before its end" status.log || fail "a stopped campaign not reported: $(cat status.log)"
+[ "$(sha256sum < store.h5)" = "$after" ] || fail "--status changed the store"
+echo "ok: --status on a running and a stopped campaign, status lines time-stamped"
+
+# The job interrupted above reports, resumed, its earlier run's time too.
+interrupted=$(grep -o "\[interrupted\] job [0-9]*" run.log | head -1 | awk '{print $3}')
+earlier=$(grep "\[interrupted\] job $interrupted " run.log | head -1 | sed 's/.* after \([0-9.]*\) s.*/\1/')
+"$bin/jamcampaign" "$campaign" --store store.h5 > resumed.log 2>&1 || fail "resume: $(tail -3 resumed.log)"
+total=$(grep "\[done\] job $interrupted .*(resumed)" resumed.log | sed 's/.*: \([0-9.]*\) s, .*/\1/')
+[ -n "$total" ] || fail "job $interrupted did not resume: $(cat resumed.log)"
+awk -v t="$total" -v e="$earlier" 'BEGIN { exit !(t + 0.05 >= e) }' ||
+  fail "job $interrupted: resumed wall time $total s is less than its earlier run's $earlier s"
+status
+grep -q "complete" status.log || fail "a complete campaign not reported complete: $(cat status.log)"
+grep -q "5 done, 0 running, 0 failed, 0 remaining of 5 jobs" status.log || fail "wrong counts: $(cat status.log)"
+"$bin/jamcampaign" --status nowhere.h5 > missing.log 2>&1; code=$?
+[ "$code" -eq 2 ] || fail "--status of no store gave status $code, not 2"
+echo "ok: a resumed job counts its earlier run ($earlier s, then $total s in all); complete store reported"
