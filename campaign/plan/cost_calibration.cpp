@@ -8,6 +8,7 @@
 
 #include "plan/campaign_plan.hpp"
 #include "plan/plan_summary.hpp"
+#include "plan/readable.hpp"
 #include "store/store_reader.hpp"
 
 namespace jam::campaign {
@@ -19,12 +20,6 @@ struct KindFit {
   double measured = 0.0, expected = 0.0;
   std::size_t stages = 0;
 };
-
-std::string format(const char* pattern, auto... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, pattern, values...);
-  return line;
-}
 
 bool relaxes_after(const core::Stage& stage) {
   const auto* iso = std::get_if<core::IsotropicStage>(&stage);
@@ -156,24 +151,24 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
                const StoreReader& store, const std::map<StageKind, KindFit>& fits,
                const CostModel& prior, const CostModel& model) {
   out << "cost model refitted from " << path << " (campaign " << plan.name << "):\n"
-      << format("  %-14s %7s %14s %14s\n", "stage kind", "stages", "measured steps",
+      << formatted("  %-14s %7s %14s %14s\n", "stage kind", "stages", "measured steps",
                 "expected (path)");
   for (const auto& [kind, fit] : fits) {
-    out << format("  %-14s %7zu %14.4g %14.4g\n", stage_kind_name(kind), fit.stages,
+    out << formatted("  %-14s %7zu %14.4g %14.4g\n", stage_kind_name(kind), fit.stages,
                   fit.measured / static_cast<double>(fit.stages),
                   fit.expected / static_cast<double>(fit.stages));
   }
-  out << format("  fitted: relax_balance_steps %.4g, relax_gas_fraction %.3g, compression_factor "
+  out << formatted("  fitted: relax_balance_steps %.4g, relax_gas_fraction %.3g, compression_factor "
                 "%.3g, expansion_factor %.3g, shear_factor %.3g, compression_stiffness %.3g, "
                 "relax_holds_above_pressure %.3g\n",
                 model.relax_balance_steps, model.relax_gas_fraction, model.compression_factor,
                 model.expansion_factor, model.shear_factor, model.compression_stiffness,
                 model.relax_holds_above_pressure);
-  out << format("  throughput %.3g particle-steps/s per worker (assumed before: %.3g)\n",
+  out << formatted("  throughput %.3g particle-steps/s per worker (assumed before: %.3g)\n",
                 model.particle_steps_per_second, prior.particle_steps_per_second);
   const PlanEstimate before = estimate_plan(plan, prior, {});
   const PlanEstimate after = estimate_plan(plan, model, {});
-  out << format("  %-22s %14s %14s %7s %14s %7s\n", "set (done jobs)", "measured", "model before",
+  out << formatted("  %-22s %14s %14s %7s %14s %7s\n", "set (done jobs)", "measured", "model before",
                 "ratio", "model after", "ratio");
   double total[3] = {0.0, 0.0, 0.0};
   for (const JobSet& set : plan.sets) {
@@ -192,11 +187,11 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
       total[i] += sums[i];
     }
     if (sums[0] > 0.0) {
-      out << format("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f\n", set.name.c_str(), sums[0],
+      out << formatted("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f\n", set.name.c_str(), sums[0],
                     sums[1], sums[1] / sums[0], sums[2], sums[2] / sums[0]);
     }
   }
-  out << format("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f  particle-steps\n", "all", total[0],
+  out << formatted("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f  particle-steps\n", "all", total[0],
                 total[1], total[1] / total[0], total[2], total[2] / total[0]);
 }
 

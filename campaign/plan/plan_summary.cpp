@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <functional>
 
+#include "plan/readable.hpp"
+
 namespace jam::campaign {
 
 namespace {
@@ -23,22 +25,7 @@ constexpr double store_bytes_fixed = 5.0e4;
 constexpr double time_limit_margin = 1.25;
 constexpr double time_limit_extra_seconds = 600.0;
 constexpr double longest_allocation_seconds = 24.0 * 3600.0;
-
-std::string format(const char* pattern, auto... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, pattern, values...);
-  return line;
-}
-
-std::string duration(double seconds) {
-  if (seconds < 120.0) {
-    return format("%.0f s", seconds);
-  }
-  if (seconds < 7200.0) {
-    return format("%.1f min", seconds / 60.0);
-  }
-  return format("%.1f h", seconds / 3600.0);
-}
+constexpr int default_resubmissions = 20;  // slurm/jamcampaign.sbatch's JAMCAMPAIGN_MAX_RESUBMITS
 
 std::string describe(const PlannedJob& job) {
   return "job " + std::to_string(job.index) + " (" + job.set + " " + std::to_string(job.set_index) +
@@ -49,8 +36,8 @@ std::string describe(const PlannedJob& job) {
 std::string slurm_time(double seconds) {
   const auto minutes = static_cast<long long>(std::ceil(seconds / 60.0));
   const long long days = minutes / 1440, hours = minutes % 1440 / 60, rest = minutes % 60;
-  return days > 0 ? format("%lld-%02lld:%02lld:00", days, hours, rest)
-                  : format("%02lld:%02lld:00", hours, rest);
+  return days > 0 ? formatted("%lld-%02lld:%02lld:00", days, hours, rest)
+                  : formatted("%02lld:%02lld:00", hours, rest);
 }
 
 /// A set's estimated particle-steps and its largest specimen.
@@ -143,11 +130,11 @@ PlanEstimate estimate_plan(const CampaignPlan& plan, const CostModel& model,
   const double needed = wall * time_limit_margin + time_limit_extra_seconds;
   e.sbatch_links = static_cast<int>(std::ceil(needed / longest_allocation_seconds));
   e.sbatch_seconds = std::min(needed, longest_allocation_seconds);
-  e.sbatch = format("sbatch --ntasks=%d --time=%s slurm/jamcampaign.sbatch %s %s",
+  e.sbatch = formatted("sbatch --ntasks=%d --time=%s slurm/jamcampaign.sbatch %s %s",
                     e.sbatch_ranks, slurm_time(e.sbatch_seconds).c_str(),
                     request.campaign_path.c_str(), request.store_path.c_str());
-  if (e.sbatch_links > 1) {
-    e.sbatch = format("JAMCAMPAIGN_MAX_RESUBMITS=%d ", std::max(e.sbatch_links, 20)) + e.sbatch;
+  if (e.sbatch_links > default_resubmissions) {
+    e.sbatch = formatted("JAMCAMPAIGN_MAX_RESUBMITS=%d ", e.sbatch_links) + e.sbatch;
   }
   return e;
 }
@@ -155,14 +142,14 @@ PlanEstimate estimate_plan(const CampaignPlan& plan, const CostModel& model,
 void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanEstimate& e,
                         bool list_jobs) {
   if (list_jobs) {
-    out << format("%6s  %-20s %5s  %-16s %7s %12s  %s\n", "job", "set", "#", "hash", "N",
+    out << formatted("%6s  %-20s %5s  %-16s %7s %12s  %s\n", "job", "set", "#", "hash", "N",
                   "est. steps", "parameters");
     for (const auto& job : plan.jobs) {
       std::string parameters = job.parameters.dump();
       if (job.source) {
         parameters += " from job " + std::to_string(job.source->job) + ":" + job.source->specimen;
       }
-      out << format("%6zu  %-20s %5zu  %-16s %7lld %12.3g  %s\n", job.index, job.set.c_str(),
+      out << formatted("%6zu  %-20s %5zu  %-16s %7lld %12.3g  %s\n", job.index, job.set.c_str(),
                     job.set_index, job.hash.c_str(), static_cast<long long>(job.grains),
                     e.job_steps[job.index], parameters.c_str());
     }
@@ -172,11 +159,11 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanE
       << "): " << plan.jobs.size() << " jobs in " << plan.sets.size() << " sets\n";
   for (const auto& set : plan.sets) {
     const SetCost cost = set_cost(plan, e, set);
-    out << format("  %-20s %5zu jobs, N up to %7lld, %10.3g particle-steps, %s of one core\n",
+    out << formatted("  %-20s %5zu jobs, N up to %7lld, %10.3g particle-steps, %s of one core\n",
                   set.name.c_str(), set.jobs.size(), static_cast<long long>(cost.grains),
-                  cost.particle_steps, duration(cost.particle_steps / rate).c_str());
+                  cost.particle_steps, readable_duration(cost.particle_steps / rate).c_str());
   }
-  out << format("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s\n",
+  out << formatted("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s\n",
                 e.particle_steps, e.core_seconds / 3600.0, rate);
   if (plan.jobs.empty()) {
     return;
@@ -186,19 +173,19 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanE
     path += (path.empty() ? "" : " -> ") + std::to_string(k);
   }
   out << "  plan: " << e.shape.ready_at_start << " jobs ready at the start; longest "
-      << describe(plan.jobs[e.shape.longest_job]) << ", " << duration(e.shape.longest_job_seconds)
-      << "; critical path (jobs " << path << ") " << duration(e.shape.critical_path_seconds)
+      << describe(plan.jobs[e.shape.longest_job]) << ", " << readable_duration(e.shape.longest_job_seconds)
+      << "; critical path (jobs " << path << ") " << readable_duration(e.shape.critical_path_seconds)
       << ": no number of ranks finishes sooner\n";
   out << "  wall time (list scheduling, longest ready job first):";
   for (const ScheduleForecast& f : e.by_ranks) {
-    out << " " << f.workers << (f.workers > 1 ? " ranks " : " rank ") << duration(f.wall_seconds)
+    out << " " << f.workers << (f.workers > 1 ? " ranks " : " rank ") << readable_duration(f.wall_seconds)
         << (&f == &e.by_ranks.back() ? "" : ",");
   }
   out << "; more than " << e.useful_ranks << " ranks would wait idle\n";
-  out << format("  on %d rank%s: about %s, its workers %.0f %% busy\n", e.on_ranks.workers,
-                e.on_ranks.workers > 1 ? "s" : "", duration(e.on_ranks.wall_seconds).c_str(),
+  out << formatted("  on %d rank%s: about %s, its workers %.0f %% busy\n", e.on_ranks.workers,
+                e.on_ranks.workers > 1 ? "s" : "", readable_duration(e.on_ranks.wall_seconds).c_str(),
                 100.0 * e.on_ranks.busy_fraction);
-  out << format("  store: about %.3g MB\n", e.store_bytes / 1e6);
+  out << formatted("  store: about %.3g MB\n", e.store_bytes / 1e6);
   out << "  sbatch (" << (e.request.cores > 0 ? "at most " + std::to_string(e.request.cores) +
                                                     " cores"
                                               : std::string("as many cores as help"))

@@ -218,7 +218,7 @@ Progress Master::progress(bool running) const {
 void Master::publish(bool running) {
   changed_ = false;
   try {
-    write_file_atomically(files_.status(), to_json(progress(running)).dump(1) + "\n",
+    write_file_atomically(files_.status(), progress_json(progress(running)).dump(1) + "\n",
                           "progress snapshot");
   } catch (const std::exception& e) {
     std::cerr << "jamcampaign: " << e.what() << std::endl;

@@ -40,7 +40,8 @@ struct Progress {
   double seconds_left = 0.0;                  ///< estimated wall time to the end [s]
 };
 
-nlohmann::json to_json(const Progress& progress);
+/// The snapshot as JSON: one key per field, by its name.
+nlohmann::json progress_json(const Progress& progress);
 /// Throws nlohmann::json::exception when a field is missing or of the wrong type.
 Progress progress_from_json(const nlohmann::json& j);
 

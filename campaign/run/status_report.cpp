@@ -6,6 +6,7 @@
 #include <fstream>
 #include <thread>
 
+#include "plan/readable.hpp"
 #include "run/campaign_run.hpp"
 #include "run/progress.hpp"
 #include "store/store_reader.hpp"
@@ -13,22 +14,6 @@
 namespace jam::campaign {
 
 namespace {
-
-std::string format(const char* pattern, auto... values) {
-  char line[512];
-  std::snprintf(line, sizeof line, pattern, values...);
-  return line;
-}
-
-std::string duration(double seconds) {
-  if (seconds < 120.0) {
-    return format("%.0f s", seconds);
-  }
-  if (seconds < 7200.0) {
-    return format("%.1f min", seconds / 60.0);
-  }
-  return format("%.1f h", seconds / 3600.0);
-}
 
 void print_progress(std::ostream& out, const std::string& store_path, const Progress& p) {
   const double now = unix_seconds();
@@ -40,26 +25,26 @@ void print_progress(std::ostream& out, const std::string& store_path, const Prog
     out << "stopped before its end (run the same command to resume)\n";
   } else if (silent) {
     out << "no word from its master (pid " << p.pid << " on " << p.host << ") for "
-        << duration(age) << ": it was probably killed; run the same command to resume\n";
+        << readable_duration(age) << ": it was probably killed; run the same command to resume\n";
   } else {
     out << "running on " << p.workers << (p.workers > 1 ? " workers" : " worker") << " (master pid "
         << p.pid << " on " << p.host << ") since " << local_time(p.started) << "\n";
   }
-  out << "  as of " << local_time(p.updated) << " (" << duration(std::max(age, 0.0))
+  out << "  as of " << local_time(p.updated) << " (" << readable_duration(std::max(age, 0.0))
       << " ago): " << p.done << " done, " << p.running_jobs << " running, " << p.failed
       << " failed, " << p.remaining << " remaining of " << p.jobs << " jobs\n";
   for (const RunningJob& r : p.running_list) {
     out << "  running: " << r.name << " on rank " << r.rank << " for "
-        << duration(std::max(p.updated - r.since, 0.0)) << "\n";
+        << readable_duration(std::max(p.updated - r.since, 0.0)) << "\n";
   }
   for (const std::string& failure : p.failures) {
     out << "  failed: " << failure << "\n";
   }
-  out << format("  throughput %.3g particle-steps/s per worker (%s)", p.particle_steps_per_second,
+  out << formatted("  throughput %.3g particle-steps/s per worker (%s)", p.particle_steps_per_second,
                 p.throughput_measured ? "measured on the jobs this run has finished"
                                       : "assumed: no job has finished in this run yet");
   if (p.running && !silent) {
-    out << "; about " << duration(p.seconds_left) << " left";
+    out << "; about " << readable_duration(p.seconds_left) << " left";
   }
   out << "\n";
 }
@@ -91,8 +76,8 @@ void print_store(std::ostream& out, const StoreReader& store) {
     }
   }
   if (seconds > 0.0) {
-    out << format("  throughput %.3g particle-steps/s per worker over %s of worker time\n",
-                  particle_steps / seconds, duration(seconds).c_str());
+    out << formatted("  throughput %.3g particle-steps/s per worker over %s of worker time\n",
+                  particle_steps / seconds, readable_duration(seconds).c_str());
   }
 }
 

@@ -113,13 +113,12 @@ echo "private Slurm cluster up on port $port"
 srun --mpi=list
 
 # submit NAME [VARIABLE=VALUE...]: the campaign with its store in $tmp/NAME, in that environment;
-# prints the job id. The master rank sleeps, so the whole node runs three ranks on its two cores:
-# two workers.
+# prints the job id. Every rank runs jobs: two ranks on the node's two cores.
 submit() {
   local work=$tmp/$1
   shift
   mkdir -p "$work"
-  (cd "$work" && env JAMCAMPAIGN="$binary" "$@" sbatch --parsable --exclusive --overcommit --ntasks=3 \
+  (cd "$work" && env JAMCAMPAIGN="$binary" "$@" sbatch --parsable --exclusive --ntasks=2 \
     --time=10 "$sbatch_script" "$campaign" "$work/store.h5")
 }
 # output NAME JOBID: a job's log. started NAME JOBID: jamcampaign's status line is in it, printed

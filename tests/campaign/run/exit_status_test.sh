@@ -6,13 +6,7 @@
 #  3. a store of another campaign is refused with status 2, a message, no MPI_Abort banner and
 #     nothing written beside it.
 # Usage: exit_status_test.sh BIN_FOLDER CAMPAIGN.json
-set -u
-bin=$(realpath "$1") campaign=$(realpath "$2")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 expect() {  # expect STATUS COMMAND...: runs it (60 s at most) into out.log
   local want=$1 status
   shift

@@ -29,16 +29,16 @@ TEST(Progress, TheSnapshotReadsBackAsWritten) {
   p.throughput_measured = true;
   p.remaining_particle_steps = 5e8;
   p.seconds_left = 20.0;
-  const Progress q = progress_from_json(nlohmann::json::parse(to_json(p).dump()));
-  EXPECT_EQ(to_json(q), to_json(p));
+  const Progress q = progress_from_json(nlohmann::json::parse(progress_json(p).dump()));
+  EXPECT_EQ(progress_json(q), progress_json(p));
   ASSERT_EQ(q.running_list.size(), 2u);
   EXPECT_EQ(q.running_list[1].rank, 1);
   EXPECT_EQ(q.failures, p.failures);
 }
 
 TEST(Progress, ASnapshotWithoutItsCountsIsRefused) {
-  nlohmann::json j = to_json(Progress{});
-  j.erase("jobs");
+  nlohmann::json j = progress_json(Progress{});
+  j.erase("done");
   EXPECT_THROW(progress_from_json(j), nlohmann::json::exception);
 }
 

@@ -2,23 +2,26 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 namespace jam::campaign {
 namespace {
 
 // Jobs 0..2 stand alone; 3 and 4 start from job 1's specimen, 5 from job 3's. The estimate
 // orders them longest first: particle-steps = steps × 100 grains.
 CampaignPlan plan_of_six() {
+  const std::vector<std::pair<double, std::optional<std::size_t>>> jobs = {
+      {10, {}}, {30, {}}, {20, {}}, {50, 1}, {40, 1}, {5, 3}};
   CampaignPlan plan;
-  plan.jobs.resize(6);
-  const double steps[] = {10, 30, 20, 50, 40, 5};
-  for (std::size_t k = 0; k < 6; ++k) {
-    plan.jobs[k].index = k;
-    plan.jobs[k].grains = 100;
-    plan.jobs[k].estimated_steps = steps[k];
+  for (const auto& [steps, source] : jobs) {
+    PlannedJob& job = plan.jobs.emplace_back();
+    job.index = plan.jobs.size() - 1;
+    job.grains = 100;
+    job.estimated_steps = steps;
+    if (source) {
+      job.source = SpecimenSource{*source, "specimen"};
+    }
   }
-  plan.jobs[3].source = SpecimenSource{1, "dense"};
-  plan.jobs[4].source = SpecimenSource{1, "dense"};
-  plan.jobs[5].source = SpecimenSource{3, "sheared"};
   return plan;
 }
 

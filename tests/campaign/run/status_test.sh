@@ -3,13 +3,7 @@
 # running campaign (done, running, failed, remaining, throughput, time left), one stopped before
 # its end, and a complete one; a resumed job's wall time counts its earlier run.
 # Usage: status_test.sh BIN_FOLDER CAMPAIGN.json
-set -u
-bin=$(realpath "$1") campaign=$(realpath "$2")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 status() { "$bin/jamcampaign" --status store.h5 > status.log 2>&1 || fail "--status failed: $(cat status.log)"; }
 
 "$bin/jamcampaign-mpirun" 2 "$campaign" --store store.h5 --status-seconds 0.2 \
