@@ -1,6 +1,6 @@
 #!/bin/bash
 # The campaign engine's promises, on the tiny campaign:
-#  1. 1 rank and 2 ranks write the same numbers, bit for bit;
+#  1. 1, 2 and 3 ranks write the same numbers, bit for bit (rank 0 runs jobs too);
 #  2. SIGKILL of the whole run at random moments, then the same command, until it completes,
 #     gives the same numbers as an uninterrupted run;
 #  3. SIGUSR1 makes every rank checkpoint and exit with status 3; the same command finishes it;
@@ -30,7 +30,11 @@ grep -q " done rows " reference.digest || fail "no finished job in the reference
 
 "$jamcampaign" "$campaign" --store one-rank.h5 > one-rank.log 2>&1 || fail "one-rank run"
 "$digest" one-rank.h5 | diff reference.digest - || fail "1 rank and 2 ranks differ"
-echo "ok: 1 rank = 2 ranks"
+mpi 3 "$jamcampaign" "$campaign" --store three-ranks.h5 > three-ranks.log 2>&1 || fail "three-rank run"
+"$digest" three-ranks.h5 | diff reference.digest - || fail "3 ranks and 2 ranks differ"
+# Every rank runs jobs, rank 0 (the master) too.
+grep -q "on rank 0:" reference.log || fail "rank 0 ran no job on 2 ranks"
+echo "ok: 1 rank = 2 ranks = 3 ranks, rank 0 running jobs beside the master"
 
 # SIGKILL at random moments (the run's own process group: mpirun and every rank).
 kills=0 mid_job=0
