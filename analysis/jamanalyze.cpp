@@ -4,7 +4,6 @@
 /// stores of the same campaign with one knob changed to the error of each answer against its
 /// cost: compare.csv, compare.json, compare.md and figures/compare.png.
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <memory>
 #include <optional>
 
+#include "cli/usage.hpp"
 #include "compare/compare_figure.hpp"
 #include "compare/compare_files.hpp"
 #include "compare/store_comparison.hpp"
@@ -180,8 +180,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", jam::core::version_text("jamanalyze"));
   app.footer(
       "Exit status: 0 written; 2 bad input or a failed analysis (a store that does not open: "
-      "nothing written); a command-line error: CLI11's code for it (non-zero, e.g. 114 for an "
-      "option without its value, 109 for an extra argument).\nBefore writing, the files an earlier "
+      "nothing written) or a command-line error.\nBefore writing, the files an earlier "
       "jamanalyze wrote into --out (its jamanalyze-manifest.txt) are removed; nothing else is.");
   std::string store_path, out = "analysis";
   auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
@@ -217,7 +216,9 @@ int main(int argc, char** argv) {
               },
               "POSITIVE")
           ->needs(compare_option);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
   try {
     if (!compared.empty()) {
       compare(compared, out,

@@ -1,13 +1,13 @@
 /// @file
 /// jambench: throughput of the serial core on a packing (SPEC §6). One JSON line on stdout.
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "cli/usage.hpp"
 #include "io/packing_file.hpp"
 #include "system/simulation.hpp"
 #include "version/build_info.hpp"
@@ -17,8 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", jam::core::version_text("jambench"));
   app.footer(
       "Exit status: 0 measured (one JSON line); 1 a packing that does not read or a run that "
-      "fails; a command-line error: CLI11's code for it (non-zero, e.g. 106 for a missing "
-      "--steps).");
+      "fails; 2 a command-line error.");
   std::string packing_path;
   std::int64_t steps = 0;
   double dt = 2e-8;
@@ -53,7 +52,9 @@ int main(int argc, char** argv) {
   app.add_option("--observe-every", observe_every,
                  "also observe (stress, Z, Z4, energies) every K steps, as a recording would")
       ->check(CLI::NonNegativeNumber);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
 
   try {
     const jam::core::Packing packing = jam::core::read_packing_file(packing_path);

@@ -1,7 +1,6 @@
 /// @file
 /// jamjob: runs one specimen job from its JSON description (for debugging, or one specimen).
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +10,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "cli/usage.hpp"
 #include "io/state_file.hpp"
 #include "job/job_json.hpp"
 #include "job/starting_specimen.hpp"
@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
       "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
       "SIGTERM or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
-      "error: CLI11's code for it (non-zero, e.g. 106 for a missing job file).");
+      "error: 2.");
   std::string job_path, start_path, out_dir = "jamjob-out", checkpoint_path;
   std::int64_t checkpoint_every = 1'000'000;
   double status_seconds = 30.0;
@@ -107,7 +107,9 @@ int main(int argc, char** argv) {
   app.add_option("--status-seconds", status_seconds, "wall time between progress lines [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
   const bool implicit_checkpoint = checkpoint_path.empty();
   if (implicit_checkpoint) {
     checkpoint_path = (std::filesystem::path(out_dir) / "checkpoint.jobstate").string();

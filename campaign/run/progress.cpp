@@ -1,0 +1,36 @@
+#include "run/progress.hpp"
+
+#include <chrono>
+
+namespace jam::campaign {
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunningJob, job, name, rank, since)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Progress, campaign, hash, host, pid, workers, running, started,
+                                   updated, status_seconds, jobs, done, running_jobs, failed,
+                                   remaining, running_list, failures, particle_steps_this_run,
+                                   worker_seconds_this_run, particle_steps_per_second,
+                                   throughput_measured, remaining_particle_steps, seconds_left)
+
+nlohmann::json progress_json(const Progress& progress) {
+  return progress;
+}
+
+Progress progress_from_json(const nlohmann::json& j) {
+  return j.get<Progress>();
+}
+
+double unix_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string local_time(double seconds) {
+  const auto t = static_cast<std::time_t>(seconds);
+  std::tm parts{};
+  localtime_r(&t, &parts);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &parts);
+  return text;
+}
+
+}  // namespace jam::campaign
