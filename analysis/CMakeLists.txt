@@ -25,6 +25,8 @@ target_link_libraries(jam_analysis PUBLIC Eigen3::Eigen jam::core)
 # The campaign's answers from a store (reads it through campaign/'s StoreReader).
 add_library(jam_analysis_report
   report/campaign_analysis.cpp
+  report/answers.cpp
+  report/answer_errors.cpp
   report/report_files.cpp
   report/figures.cpp
   report/output_manifest.cpp)
@@ -35,7 +37,6 @@ target_link_libraries(jam_analysis_report PUBLIC jam::analysis jam::campaign)
 # Stores of one campaign with one knob changed, compared with a reference store: accuracy
 # against cost.
 add_library(jam_analysis_compare
-  compare/answers.cpp
   compare/paired_differences.cpp
   compare/pareto_front.cpp
   compare/store_comparison.cpp

@@ -16,6 +16,7 @@ add_library(jam_campaign
   plan/cost_estimate.cpp
   plan/plan_summary.cpp
   plan/cost_calibration.cpp
+  plan/systematic_errors.cpp
   store/hdf5_handle.cpp
   store/hdf5_fields.cpp
   store/h5md_particles.cpp

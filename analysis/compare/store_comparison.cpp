@@ -45,8 +45,10 @@ std::vector<ComparedAnswer> paired_answers(const CampaignAnalysis& reference,
        {std::pair{"paired_phi_j", d.phi_j}, std::pair{"paired_q_over_p", d.q_over_p},
         std::pair{"paired_ln_p", d.ln_p}}) {
     ComparedAnswer c;
-    c.answer = {name, difference.mean, difference.standard_error,
-                std::to_string(difference.pairs) + " pairs", ""};
+    c.answer.name = name;
+    c.answer.value = difference.mean;
+    c.answer.stat_error = difference.standard_error;
+    c.answer.detail = std::to_string(difference.pairs) + " pairs";
     c.reference_value = 0.0;
     c.error = difference.mean;
     c.error_stat = difference.standard_error;

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/answers.hpp"
+#include "report/answers.hpp"
 #include "report/campaign_analysis.hpp"
 #include "store/store_reader.hpp"
 

@@ -372,6 +372,10 @@ CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
     }
   }
   a.jobs = store.jobs().size();
+  if (store.campaign().contains("systematic_errors")) {
+    a.systematic_errors =
+        campaign::read_systematic_errors(store.campaign().at("systematic_errors"), store.path());
+  }
   std::set<double> rates;
   a.smallest_specimen = std::numeric_limits<std::int64_t>::max();
   for (const auto& stored : store.jobs()) {

@@ -16,6 +16,7 @@
 #include "envelope/failure_envelopes.hpp"
 #include "jamming/jamming_fit.hpp"
 #include "jamming/minimal_jamming_density.hpp"
+#include "plan/systematic_errors.hpp"
 #include "store/store_reader.hpp"
 
 namespace jam::analysis {
@@ -85,6 +86,9 @@ struct CampaignAnalysis {
   std::vector<std::string> failures;                         ///< "set index: reason"
   std::int64_t smallest_specimen = 0, largest_specimen = 0;  ///< grains
   std::vector<double> loading_rates;                         ///< distinct |rates| [1/s]
+  /// The campaign file's expected bias of each answer (plan/systematic_errors.hpp); none stated:
+  /// empty.
+  campaign::SystematicErrors systematic_errors;
 
   std::vector<CompressionTest> compressions;
   MinimalJammingDensity phi_jm;                 ///< over long-branch tests, φ_j from the Z⁴ fit

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "export/atomic_text_file.hpp"
+#include "report/answer_errors.hpp"
 
 namespace jam::analysis {
 
@@ -179,6 +180,7 @@ json report_json(const CampaignAnalysis& a) {
   }
   report["varying_friction"] = friction;
   report["missing"] = a.missing;
+  report["answers"] = answers_json(a);
   return report;
 }
 
@@ -288,6 +290,7 @@ void write_report_files(const CampaignAnalysis& a, const std::filesystem::path& 
     }
     md << "\n";
   }
+  md << answers_markdown(a);
   if (!a.failures.empty()) {
     md << "## Failed jobs\n\n";
     for (const auto& f : a.failures) {

@@ -13,6 +13,7 @@
 #include "job/job_json.hpp"
 #include "job/json_file.hpp"
 #include "plan/content_hash.hpp"
+#include "plan/systematic_errors.hpp"
 #include "plan/cost_estimate.hpp"
 
 namespace jam::campaign {
@@ -278,7 +279,15 @@ double physical_memory_bytes() {
 
 CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory) {
   const Checker check(source);
-  check.only_keys(campaign, "", {"name", "description", "seed", "defaults", "sets"});
+  check.only_keys(campaign, "",
+                  {"name", "description", "seed", "defaults", "sets", "systematic_errors"});
+  if (campaign.contains("systematic_errors")) {
+    try {
+      read_systematic_errors(campaign.at("systematic_errors"), source);
+    } catch (const std::invalid_argument& e) {
+      throw CampaignSpecError(e.what());
+    }
+  }
   CampaignPlan plan;
   plan.source_file = source;
   plan.canonical = campaign.dump();

@@ -1,10 +1,11 @@
-#include "compare/answers.hpp"
+#include "report/answers.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "envelope/stress_ratio.hpp"
 
@@ -82,28 +83,45 @@ Answer stress_ratio_at(const CampaignAnalysis& a, const std::string& name, doubl
 }  // namespace
 
 std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
+  // An answer of the whole campaign, read from no single job.
+  const auto whole = [](std::string name, double value, double stat_error, std::string detail) {
+    Answer answer;
+    answer.name = std::move(name);
+    answer.value = value;
+    answer.stat_error = stat_error;
+    answer.detail = std::move(detail);
+    return answer;
+  };
   std::vector<Answer> answers;
-  answers.push_back({"phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
-                     std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau", ""});
+  answers.push_back(whole("phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
+                          std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau"));
   answers.push_back(jamming_density_at(a, "phi_j_0.5233", 0.5233));
   answers.push_back(jamming_density_at(a, "phi_j_0.5762", 0.5762));
   answers.push_back(
-      {"friction_angle_deg", a.friction_angle.degrees, a.friction_angle.standard_error,
-       "Mohr-Coulomb over " + std::to_string(a.mohr_coulomb.points) + " critical states", ""});
+      whole("friction_angle_deg", a.friction_angle.degrees, a.friction_angle.standard_error,
+            "Mohr-Coulomb over " + std::to_string(a.mohr_coulomb.points) + " critical states"));
   answers.push_back(stress_ratio_at(a, "M_b0", 0.0));
   answers.push_back(stress_ratio_at(a, "M_b0.5", 0.5));
   answers.push_back(stress_ratio_at(a, "M_b1", 1.0));
-  answers.push_back({"csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
-                     std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states", ""});
+  answers.push_back(
+      whole("csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
+            std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states"));
   std::size_t liquefied = 0;
   for (const auto& s : a.critical_states) {
     liquefied += s.liquefied;
   }
   const auto tests = a.critical_states.size();
-  answers.push_back({"liquefied_fraction",
-                     tests ? static_cast<double>(liquefied) / static_cast<double>(tests) : NAN, NAN,
-                     std::to_string(liquefied) + " of " + std::to_string(tests) + " shear tests",
-                     ""});
+  answers.push_back(
+      whole("liquefied_fraction",
+            tests ? static_cast<double>(liquefied) / static_cast<double>(tests) : NAN, NAN,
+            std::to_string(liquefied) + " of " + std::to_string(tests) + " shear tests"));
+  for (auto& answer : answers) {
+    const auto stated = a.systematic_errors.answers.find(answer.name);
+    if (stated != a.systematic_errors.answers.end()) {
+      answer.systematic_error = stated->second.value;
+      answer.systematic_basis = stated->second.basis;
+    }
+  }
   return answers;
 }
 

@@ -20,6 +20,10 @@ struct Answer {
   std::string detail;  ///< where it comes from (which test, how many states)
   /// The job it is read from ("set index"); empty for an answer of the whole campaign.
   std::string job;
+  /// The expected bias of the campaign's settings (the campaign file's systematic_errors, the
+  /// answer's unit, campaign − converged protocol); NaN when the campaign states none.
+  double systematic_error = std::numeric_limits<double>::quiet_NaN();
+  std::string systematic_basis;  ///< what the systematic error adds up; empty without one
 };
 
 /// The answers of a campaign, in this order: phi_jm; phi_j_0.5233 and phi_j_0.5762 (Eq. 4 with
@@ -28,7 +32,8 @@ struct Answer {
 /// (Mohr–Coulomb, degrees); M_b0, M_b0.5, M_b1 (critical q/p' of the Mohr–Coulomb fit at
 /// b = 0, 0.5, 1, envelope/stress_ratio.hpp, error propagated from that of sin φ);
 /// csl_distance_mean (mean |Δφ| of the critical states from the loosest jammed line, no error);
-/// liquefied_fraction (liquefied shear tests over all shear tests, no error).
+/// liquefied_fraction (liquefied shear tests over all shear tests, no error). Each carries the
+/// systematic error the campaign file states for it.
 std::vector<Answer> campaign_answers(const CampaignAnalysis& analysis);
 
 /// The definition of an answer (also of the paired ones, paired_phi_j, paired_q_over_p and

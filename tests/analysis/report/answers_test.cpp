@@ -1,6 +1,6 @@
 // The answers extracted from a hand-made CampaignAnalysis.
 
-#include "compare/answers.hpp"
+#include "report/answers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -91,6 +91,17 @@ TEST(Answers, OneTestsJammingDensityIsUncertainByTheScatterOfSingleTests) {
   EXPECT_NEAR(answers["phi_j_0.5233"].stat_error, std::hypot(1e-4, scatter), 1e-15);
   EXPECT_EQ(answers["phi_j_0.5762"].value, 0.589);
   EXPECT_NEAR(answers["phi_j_0.5762"].stat_error, std::hypot(1e-4, scatter), 1e-15);
+}
+
+TEST(Answers, EachCarriesTheSystematicErrorTheCampaignStates) {
+  CampaignAnalysis a = synthetic();
+  a.systematic_errors.source = "a study";
+  a.systematic_errors.answers["phi_jm"] = {-0.003, "compression at 10/s"};
+  auto answers = by_name(campaign_answers(a));
+  EXPECT_EQ(answers["phi_jm"].systematic_error, -0.003);
+  EXPECT_EQ(answers["phi_jm"].systematic_basis, "compression at 10/s");
+  EXPECT_TRUE(std::isnan(answers["friction_angle_deg"].systematic_error));
+  EXPECT_TRUE(answers["friction_angle_deg"].systematic_basis.empty());
 }
 
 TEST(Answers, AnEmptyCampaignHasNoValues) {
