@@ -36,6 +36,7 @@ nlohmann::json answers_json(const CampaignAnalysis& a) {
                     {"value", number(answer.value)},
                     {"statistical_error", number(answer.stat_error)},
                     {"systematic_error", number(answer.systematic_error)},
+                    {"systematic_uncertainty", number(answer.systematic_uncertainty)},
                     {"systematic_basis", answer.systematic_basis},
                     {"definition", answer_definition(answer.name)},
                     {"detail", answer.detail}});
@@ -60,7 +61,11 @@ std::string answers_markdown(const CampaignAnalysis& a) {
         "|---|---|---|---|---|\n";
   for (const Answer& answer : campaign_answers(a)) {
     md << "| " << answer.name << " | " << shown(answer.value) << " | ± " << shown(answer.stat_error)
-       << " | " << shown(answer.systematic_error, true) << " | "
+       << " | " << shown(answer.systematic_error, true)
+       << (std::isfinite(answer.systematic_uncertainty)
+               ? " ± " + shown(answer.systematic_uncertainty)
+               : std::string())
+       << " | "
        << (answer.systematic_basis.empty() ? "not stated" : answer.systematic_basis) << " |\n";
   }
   md << "\n";

@@ -12,7 +12,8 @@
 namespace jam::analysis {
 
 /// {"systematic_errors_source": text or null, "list": [{"answer", "value", "statistical_error",
-/// "systematic_error", "systematic_basis", "definition", "detail"}, ...]}; NaN becomes null.
+/// "systematic_error", "systematic_uncertainty",
+/// "systematic_basis", "definition", "detail"}, ...]}; NaN becomes null.
 nlohmann::json answers_json(const CampaignAnalysis& analysis);
 
 /// A markdown section: one row per answer, its value, statistical and systematic error (with

@@ -119,6 +119,7 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
     const auto stated = a.systematic_errors.answers.find(answer.name);
     if (stated != a.systematic_errors.answers.end()) {
       answer.systematic_error = stated->second.value;
+      answer.systematic_uncertainty = stated->second.uncertainty;
       answer.systematic_basis = stated->second.basis;
     }
   }

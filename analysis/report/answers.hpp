@@ -23,6 +23,8 @@ struct Answer {
   /// The expected bias of the campaign's settings (the campaign file's systematic_errors, the
   /// answer's unit, campaign − converged protocol); NaN when the campaign states none.
   double systematic_error = std::numeric_limits<double>::quiet_NaN();
+  /// One standard error of systematic_error; NaN when not stated.
+  double systematic_uncertainty = std::numeric_limits<double>::quiet_NaN();
   std::string systematic_basis;  ///< what the systematic error adds up; empty without one
 };
 

@@ -58,12 +58,21 @@ SystematicErrors read_systematic_errors(const nlohmann::json& object, const std:
   only_keys(answers, answer_names(), file, ".answers");
   for (const auto& [name, entry] : answers.items()) {
     const std::string path = ".answers." + name;
-    only_keys(entry, {"value", "basis"}, file, path);
+    only_keys(entry, {"value", "uncertainty", "basis"}, file, path);
     const auto value = entry.find("value");
     if (value == entry.end() || !value->is_number() || !std::isfinite(value->get<double>())) {
       refuse(file, path + ".value", "a finite number (the answer's unit)");
     }
-    out.answers[name] = {value->get<double>(), text(entry, "basis", file, path)};
+    SystematicError error;
+    error.value = value->get<double>();
+    if (const auto u = entry.find("uncertainty"); u != entry.end()) {
+      if (!u->is_number() || !std::isfinite(u->get<double>()) || u->get<double>() < 0.0) {
+        refuse(file, path + ".uncertainty", "a finite number >= 0 (the answer's unit)");
+      }
+      error.uncertainty = u->get<double>();
+    }
+    error.basis = text(entry, "basis", file, path);
+    out.answers[name] = error;
   }
   return out;
 }

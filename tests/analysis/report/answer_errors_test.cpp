@@ -20,7 +20,7 @@ CampaignAnalysis with_phi_jm() {
 TEST(AnswerErrors, BothErrorsBasisAndSourceInJsonAndMarkdown) {
   CampaignAnalysis a = with_phi_jm();
   a.systematic_errors.source = "docs/studies/accuracy-cost.md";
-  a.systematic_errors.answers["phi_jm"] = {-0.003, "compression at 10/s instead of 1/s"};
+  a.systematic_errors.answers["phi_jm"] = {-0.003, 0.002, "compression at 10/s instead of 1/s"};
   const nlohmann::json j = answers_json(a);
   EXPECT_EQ(j["systematic_errors_source"], "docs/studies/accuracy-cost.md");
   ASSERT_EQ(j["list"].size(), 9u);
@@ -29,10 +29,11 @@ TEST(AnswerErrors, BothErrorsBasisAndSourceInJsonAndMarkdown) {
   EXPECT_EQ(first["value"], 0.5746);
   EXPECT_EQ(first["statistical_error"], 0.0019);
   EXPECT_EQ(first["systematic_error"], -0.003);
+  EXPECT_EQ(first["systematic_uncertainty"], 0.002);
   EXPECT_EQ(first["systematic_basis"], "compression at 10/s instead of 1/s");
   EXPECT_TRUE(j["list"][3]["systematic_error"].is_null());  // the friction angle: none stated
   const std::string md = answers_markdown(a);
-  EXPECT_NE(md.find("| phi_jm | 0.5746 | ± 0.0019 | -0.003 | compression at 10/s instead of 1/s |"),
+  EXPECT_NE(md.find("| phi_jm | 0.5746 | ± 0.0019 | -0.003 ± 0.002 | compression at 10/s instead of 1/s |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("from docs/studies/accuracy-cost.md"), std::string::npos);

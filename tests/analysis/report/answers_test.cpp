@@ -96,9 +96,10 @@ TEST(Answers, OneTestsJammingDensityIsUncertainByTheScatterOfSingleTests) {
 TEST(Answers, EachCarriesTheSystematicErrorTheCampaignStates) {
   CampaignAnalysis a = synthetic();
   a.systematic_errors.source = "a study";
-  a.systematic_errors.answers["phi_jm"] = {-0.003, "compression at 10/s"};
+  a.systematic_errors.answers["phi_jm"] = {-0.003, 0.002, "compression at 10/s"};
   auto answers = by_name(campaign_answers(a));
   EXPECT_EQ(answers["phi_jm"].systematic_error, -0.003);
+  EXPECT_EQ(answers["phi_jm"].systematic_uncertainty, 0.002);
   EXPECT_EQ(answers["phi_jm"].systematic_basis, "compression at 10/s");
   EXPECT_TRUE(std::isnan(answers["friction_angle_deg"].systematic_error));
   EXPECT_TRUE(answers["friction_angle_deg"].systematic_basis.empty());

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -19,7 +20,7 @@ json stated() {
   return json::parse(R"({
     "source": "docs/studies/accuracy-cost.md",
     "answers": {
-      "phi_jm": {"value": -0.003, "basis": "compression at 10/s"},
+      "phi_jm": {"value": -0.003, "uncertainty": 0.002, "basis": "compression at 10/s"},
       "friction_angle_deg": {"value": 1.5, "basis": "N = 1000"}
     }})");
 }
@@ -39,7 +40,9 @@ TEST(SystematicErrors, ReadBackAsWritten) {
   ASSERT_EQ(s.answers.size(), 2u);
   EXPECT_EQ(s.answers.at("phi_jm").value, -0.003);
   EXPECT_EQ(s.answers.at("phi_jm").basis, "compression at 10/s");
+  EXPECT_EQ(s.answers.at("phi_jm").uncertainty, 0.002);
   EXPECT_EQ(s.answers.at("friction_angle_deg").value, 1.5);
+  EXPECT_TRUE(std::isnan(s.answers.at("friction_angle_deg").uncertainty));
 }
 
 TEST(SystematicErrors, EveryMalformedFieldIsNamedWithFileAndPath) {
@@ -54,6 +57,10 @@ TEST(SystematicErrors, EveryMalformedFieldIsNamedWithFileAndPath) {
   json text_value = stated();
   text_value["answers"]["phi_jm"]["value"] = "small";
   EXPECT_NE(refusal(text_value).find("answers.phi_jm.value"), std::string::npos);
+  json negative = stated();
+  negative["answers"]["phi_jm"]["uncertainty"] = -0.001;
+  EXPECT_NE(refusal(negative).find("answers.phi_jm.uncertainty: expected a finite number >= 0"),
+            std::string::npos);
   json no_basis = stated();
   no_basis["answers"]["phi_jm"]["basis"] = "";
   EXPECT_NE(refusal(no_basis).find("answers.phi_jm.basis: expected a non-empty text"),
