@@ -11,6 +11,67 @@
 #include "io/packing_file.hpp"
 #include "system/simulation.hpp"
 
+namespace {
+
+// Runs steps steps, observing every observe_every (0: never); returns the wall time [s].
+double run_timed(jam::core::Simulation& simulation, std::int64_t steps,
+                 std::int64_t observe_every) {
+  const auto start = std::chrono::steady_clock::now();
+  if (observe_every > 0) {
+    for (std::int64_t done = 0; done < steps;) {
+      const std::int64_t chunk = std::min(observe_every - 1, steps - done);
+      simulation.run(chunk);
+      done += chunk;
+      if (done < steps) {
+        simulation.step_observed();
+        ++done;
+      }
+    }
+  } else {
+    simulation.run(steps);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The JSON line's measurements of the run: N, steps, throughput, contacts, stress, list and time
+// steps; after is the state observed after the run.
+nlohmann::json measurements(const jam::core::Simulation& simulation,
+                            const jam::core::Observation& after, std::int64_t steps, double dt,
+                            double seconds) {
+  const auto n = simulation.particles().size();
+  nlohmann::json out;
+  out["N"] = n;
+  out["steps"] = steps;
+  out["dt"] = dt;
+  out["seconds"] = seconds;
+  out["particle_steps_per_second"] = static_cast<double>(n) * static_cast<double>(steps) / seconds;
+  out["contacts_per_particle"] = after.coordination.mean;
+  std::vector<double> stress(9);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      stress[static_cast<std::size_t>(3 * r + c)] = after.stress(r, c);
+    }
+  }
+  out["stress_pa"] = stress;
+  out["neighbor_builds"] = simulation.neighbors().build_count();
+  out["pairs_per_particle"] =
+      static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(n);
+  out["time_step_in_use"] = simulation.time_step();
+  out["pair_time_step"] = simulation.stable_time_step();
+  // The exact bound at the last rebuild (the simulation keeps the cheap one where it is enough).
+  const jam::core::NeighborList& list = simulation.neighbors();
+  const jam::core::PackingTimeStep packing_limit = jam::core::packing_time_step(
+      simulation.material(), simulation.particles(), list.build_position(), list.build_lengths(),
+      jam::core::touching_pairs(list.build_position(), simulation.particles().radius,
+                                list.build_lengths(), list),
+      simulation.scene().friction);
+  out["packing_time_step"] = packing_limit.limit;
+  out["packing_time_step_contacts"] = packing_limit.contacts;
+  return out;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"jambench: particle-steps per second of the jamcampaign core on a packing"};
   std::string packing_path;
@@ -69,55 +130,11 @@ int main(int argc, char** argv) {
       const jam::core::Observation before = simulation.step_observed();
       energy_before = before.kinetic_energy() + before.elastic_energy;
     }
-    const auto start = std::chrono::steady_clock::now();
-    if (observe_every > 0) {
-      for (std::int64_t done = 0; done < steps;) {
-        const std::int64_t chunk = std::min(observe_every - 1, steps - done);
-        simulation.run(chunk);
-        done += chunk;
-        if (done < steps) {
-          simulation.step_observed();
-          ++done;
-        }
-      }
-    } else {
-      simulation.run(steps);
-    }
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = run_timed(simulation, steps, observe_every);
     // The state after the run, observed at the start of one further (untimed) step.
     const jam::core::Observation after = simulation.step_observed();
 
-    const auto n = simulation.particles().size();
-    nlohmann::json out;
-    out["N"] = n;
-    out["steps"] = steps;
-    out["dt"] = dt;
-    out["seconds"] = seconds;
-    out["particle_steps_per_second"] =
-        static_cast<double>(n) * static_cast<double>(steps) / seconds;
-    out["contacts_per_particle"] = after.coordination.mean;
-    std::vector<double> stress(9);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) {
-        stress[static_cast<std::size_t>(3 * r + c)] = after.stress(r, c);
-      }
-    }
-    out["stress_pa"] = stress;
-    out["neighbor_builds"] = simulation.neighbors().build_count();
-    out["pairs_per_particle"] =
-        static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(n);
-    out["time_step_in_use"] = simulation.time_step();
-    out["pair_time_step"] = simulation.stable_time_step();
-    // The exact bound at the last rebuild (the simulation keeps the cheap one where it is enough).
-    const jam::core::NeighborList& list = simulation.neighbors();
-    const jam::core::PackingTimeStep packing_limit = jam::core::packing_time_step(
-        simulation.material(), simulation.particles(), list.build_position(), list.build_lengths(),
-        jam::core::touching_pairs(list.build_position(), simulation.particles().radius,
-                                  list.build_lengths(), list),
-        simulation.scene().friction);
-    out["packing_time_step"] = packing_limit.limit;
-    out["packing_time_step_contacts"] = packing_limit.contacts;
+    nlohmann::json out = measurements(simulation, after, steps, dt, seconds);
     if (energy) {
       out["energy_j"] = {energy_before, after.kinetic_energy() + after.elastic_energy};
     }

@@ -1,5 +1,5 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
-add_library(jam_job job/job_json.cpp job/json_file.cpp plan/content_hash.cpp)
+add_library(jam_job job/json_fields.cpp job/job_json.cpp job/json_file.cpp plan/content_hash.cpp plan/job_role.cpp)
 add_library(jam::job ALIAS jam_job)
 target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)

@@ -15,9 +15,18 @@ add_library(jam_core
   io/field_file.cpp
   io/state_file.cpp
   io/packing_file.cpp
+  health/health_monitor.cpp
+  numeric/least_squares_line.cpp
   system/simulation.cpp
+  protocol/row.cpp
   protocol/stages.cpp
   protocol/steadiness.cpp
+  protocol/stage_outcome.cpp
+  protocol/stage_context.cpp
+  protocol/instant_controllers.cpp
+  protocol/relax_controller.cpp
+  protocol/isotropic_controller.cpp
+  protocol/shear_controller.cpp
   protocol/job_runner.cpp
   protocol/job_state_file.cpp
 )

@@ -1,5 +1,7 @@
 #include "compare/answers.hpp"
 
+#include "report/paper_values.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -60,8 +62,8 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
   std::vector<Answer> answers;
   answers.push_back({"phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
                      std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau", ""});
-  answers.push_back(jamming_density_at(a, "phi_j_0.5233", 0.5233));
-  answers.push_back(jamming_density_at(a, "phi_j_0.5762", 0.5762));
+  answers.push_back(jamming_density_at(a, "phi_j_0.5233", paper::reference_compressions[0].phi_0));
+  answers.push_back(jamming_density_at(a, "phi_j_0.5762", paper::reference_compressions[1].phi_0));
   answers.push_back(
       {"friction_angle_deg", a.friction_angle.degrees, a.friction_angle.standard_error,
        "Mohr-Coulomb over " + std::to_string(a.mohr_coulomb.points) + " critical states", ""});

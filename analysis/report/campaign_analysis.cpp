@@ -8,8 +8,8 @@
 #include <variant>
 
 #include "jamming/threshold_jamming_density.hpp"
+#include "numeric/least_squares_line.hpp"
 #include "plan/campaign_plan.hpp"
-#include "protocol/steadiness.hpp"
 
 namespace jam::analysis {
 
@@ -69,12 +69,7 @@ JammingFit fit_on_network(const CompressionTest& test, const std::vector<double>
 
 void add_compression(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
                      const std::vector<core::Row>& rows) {
-  // A compression test measures: it saves no specimen (a dense specimen's preparation, which
-  // stops at its target pressure and is saved, is a specimen, not a test).
   const auto inserts = stages_of<core::InsertStage>(job);
-  if (!stages_of<core::SaveStage>(job).empty()) {
-    return;
-  }
   for (const std::size_t k : stages_of<core::IsotropicStage>(job)) {
     const auto& stage = std::get<core::IsotropicStage>(job.stages[k]);
     if (stage.strain_rate <= 0.0 || inserts.empty()) {
@@ -125,16 +120,9 @@ void add_unloading(CampaignAnalysis& a, const StoredJob& stored, const core::Job
 // Insert, relax at μ_0 > 0, then a relaxation at another friction: the varying-friction map.
 void add_friction_point(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
                         const std::vector<core::Row>& rows) {
-  // The map's own jobs only: the loose specimens, prepared the same way, are then unloaded.
   const auto relaxes = stages_of<core::RelaxStage>(job);
   const auto inserts = stages_of<core::InsertStage>(job);
-  if (inserts.empty() || relaxes.size() < 2 || !stages_of<core::IsotropicStage>(job).empty()) {
-    return;
-  }
   const auto& first = std::get<core::RelaxStage>(job.stages[relaxes[0]]);
-  if (first.friction <= 0.0) {
-    return;
-  }
   const auto ended = rows_of_stage(rows, relaxes[1]);
   if (ended.empty()) {
     return;
@@ -148,8 +136,8 @@ void add_friction_point(CampaignAnalysis& a, const StoredJob& stored, const core
   a.friction.push_back(point);
 }
 
-void add_specimens(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
-                   const std::vector<core::Row>& rows) {
+void add_specimens(CampaignAnalysis& a, const StoredJob& stored, campaign::JobRole role,
+                   const core::Job& job, const std::vector<core::Row>& rows) {
   for (const std::size_t k : stages_of<core::SaveStage>(job)) {
     const core::Row* last = nullptr;
     for (const auto& r : rows) {
@@ -158,7 +146,7 @@ void add_specimens(CampaignAnalysis& a, const StoredJob& stored, const core::Job
       }
     }
     if (last) {
-      a.specimens.push_back({label_of(stored), std::get<core::SaveStage>(job.stages[k]).name,
+      a.specimens.push_back({label_of(stored), role, std::get<core::SaveStage>(job.stages[k]).name,
                              last->solid_fraction, last->pressure, last->non_rattler_coordination});
     }
   }
@@ -226,7 +214,7 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     state.principal = principal_of(stage_rows.back().stress);
   }
   for (const auto& o : store.outcomes(stored)) {
-    if (o.stage == "shear") {
+    if (o.stage == core::StageKind::shear) {
       state.runner_outcome = o.outcome;
     }
   }
@@ -397,11 +385,26 @@ CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
     }
     ++a.done;
     const auto rows = store.rows(stored);
-    add_compression(a, stored, job, rows);
-    add_unloading(a, stored, job, rows);
-    add_friction_point(a, stored, job, rows);
-    add_specimens(a, stored, job, rows);
-    add_critical_state(a, store, stored, job, rows);
+    // The role as stored with the job; a store from before roles were stored: the plan's.
+    const campaign::JobRole role = stored.role.value_or(plan.jobs[stored.index].role);
+    switch (role) {
+      case campaign::JobRole::compression_test:
+        add_compression(a, stored, job, rows);
+        break;
+      case campaign::JobRole::loose_specimen:
+        add_unloading(a, stored, job, rows);
+        break;
+      case campaign::JobRole::varying_friction:
+        add_friction_point(a, stored, job, rows);
+        break;
+      case campaign::JobRole::shear_test:
+        add_critical_state(a, store, stored, job, rows);
+        break;
+      case campaign::JobRole::dense_specimen:
+      case campaign::JobRole::other:
+        break;
+    }
+    add_specimens(a, stored, role, job, rows);
   }
   a.loading_rates.assign(rates.begin(), rates.end());
   if (a.pending > 0) {

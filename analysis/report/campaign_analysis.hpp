@@ -53,6 +53,7 @@ struct FrictionPoint {
 /// A saved specimen.
 struct SpecimenPoint {
   JobLabel label;
+  campaign::JobRole role = campaign::JobRole::other;  ///< of the job that saved it
   std::string name;
   double phi = 0.0, pressure = 0.0, z4 = 0.0;
 };
@@ -72,7 +73,7 @@ struct CriticalState {
   bool liquefied = false;
   double phi = 0.0, pressure = 0.0, deviatoric = 0.0;  ///< window means (p' and q over E)
   Eigen::Vector3d principal = Eigen::Vector3d::Zero();  ///< σ1 ≥ σ2 ≥ σ3 of the mean stress / E
-  std::string runner_outcome;                           ///< how the shear stage itself ended
+  std::optional<core::Outcome> runner_outcome;          ///< how the shear stage itself ended
   std::vector<double> axial_strain;                     ///< ε_1 of the stage, per row
   std::vector<std::array<double, 6>> stress;            ///< σ/E per row
   std::vector<double> pressure_series, deviatoric_series;

@@ -5,11 +5,13 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <sstream>
 
 #include "envelope/failure_criteria.hpp"
 #include "envelope/octahedral_plane.hpp"
+#include "report/paper_values.hpp"
 
 namespace jam::analysis {
 
@@ -21,6 +23,11 @@ const char* preamble =
     "set terminal pngcairo size 900,650 font 'Sans,12'\n"
     "set key top left box opaque\n"
     "set grid lc rgb '#dddddd'\n";
+
+const char* pressure_axes =
+    "set xlabel 'solid fraction {/Symbol f}'\nset ylabel \"p' = p/E\"\n"
+    "set logscale y\nset format y '10^{%L}'\nset yrange [1e-6:1]\n"
+    "set key top left font ',10'\n";
 
 std::ofstream data_file(const fs::path& path) {
   std::ofstream out(path);
@@ -38,21 +45,22 @@ std::string exact(double x) {
   return text.str();
 }
 
-bool gnuplot_available() {
-  return std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+// x as written by hand (six significant digits at most): the paper's values.
+std::string written(double x) {
+  std::ostringstream text;
+  text << x;
+  return text.str();
 }
 
-// Writes a compression test's rows and its Eq. 4 fit (evaluated at the measured φ and Z⁴).
-void write_compression(const CompressionTest& t, const fs::path& path) {
-  auto out = data_file(path);
-  out << "# phi p z z4 p_fit_z4\n";
-  for (std::size_t k = 0; k < t.phi.size(); ++k) {
-    const double fit = t.fit_z4.converged && t.phi[k] > t.fit_z4.law.phi_j
-                           ? jamming_pressure(t.fit_z4.law, t.phi[k], t.z4[k])
-                           : NAN;
-    out << t.phi[k] << ' ' << t.pressure[k] << ' ' << t.z[k] << ' ' << t.z4[k] << ' ' << fit
-        << '\n';
-  }
+// x with digits decimals.
+std::string fixed(double x, int digits) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << x;
+  return text.str();
+}
+
+bool gnuplot_available() {
+  return std::system("command -v gnuplot > /dev/null 2>&1") == 0;
 }
 
 // A name as literal text in a single-quoted gnuplot string (enhanced mode reads '_' as a
@@ -69,171 +77,177 @@ std::string plain_text(const std::string& name) {
 }
 
 std::string fit_title(const JammingFit& fit) {
-  if (!fit.converged) {
-    return "no Eq. 4 fit";
-  }
-  char text[64];
-  std::snprintf(text, sizeof text, "Eq. 4 fit, {/Symbol f}_j = %.4f", fit.law.phi_j);
-  return text;
+  return fit.converged ? "Eq. 4 fit, {/Symbol f}_j = " + fixed(fit.law.phi_j, 4) : "no Eq. 4 fit";
 }
 
-}  // namespace
-
-std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path& folder,
-                                       std::vector<std::string>& notes) {
-  const fs::path dir = folder / "figures";
-  fs::create_directories(dir / "data");
+// The scripts of the figures being made, under dir, and what could not be drawn.
+struct Figures {
+  fs::path dir;
+  std::vector<std::string>& notes;
   std::vector<std::pair<std::string, std::string>> scripts;  // name, script text
-  const auto add = [&](const std::string& name, const std::string& body) {
-    scripts.emplace_back(name, std::string(preamble) + "set output '" + name + ".png'\n" + body);
-  };
 
-  // Fig. 1: two compressions (φ_0 nearest the paper's 0.5233 and 0.5762) with their fits.
-  if (!a.compressions.empty()) {
-    const CompressionTest* t1 = reference_test(a, 0.5233);
-    const CompressionTest* t2 = reference_test(a, 0.5762);
-    write_compression(*t1, dir / "data" / "fig1_a.dat");
-    write_compression(*t2, dir / "data" / "fig1_b.dat");
-    char body[4096];
-    std::snprintf(
-        body, sizeof body,
-        "set multiplot layout 1,2\n"
-        "set xlabel 'solid fraction {/Symbol f}'\nset ylabel \"p' = p/E\"\n"
-        "set logscale y\nset format y '10^{%%L}'\nset yrange [1e-7:0.05]\n"
-        "set title \"p'–{/Symbol f} and Eq. 4 fits (C = Z^4); dashed: the paper's "
-        "{/Symbol f}_j = 0.5779, 0.5924\"\n"
-        "set arrow 1 from 0.5779, graph 0 to 0.5779, graph 1 nohead dt 2 lc rgb 'gray40'\n"
-        "set arrow 2 from 0.5924, graph 0 to 0.5924, graph 1 nohead dt 2 lc rgb 'gray40'\n"
-        "plot 'data/fig1_a.dat' u 1:2 w p pt 7 ps 0.4 t '{/Symbol f}_0 = %.4f', "
-        "'' u 1:5 w l lw 2 t '%s', "
-        "'data/fig1_b.dat' u 1:2 w p pt 5 ps 0.4 t '{/Symbol f}_0 = %.4f', "
-        "'' u 1:5 w l lw 2 t '%s'\n"
-        "unset logscale y\nset format y '%%g'\nset yrange [*:*]\nset ylabel 'Z^4'\n"
-        "set title 'coordination without rattlers'\n"
-        "plot 'data/fig1_a.dat' u 1:4 w p pt 7 ps 0.4 t '{/Symbol f}_0 = %.4f', "
-        "'data/fig1_b.dat' u 1:4 w p pt 5 ps 0.4 t '{/Symbol f}_0 = %.4f'\n"
-        "unset multiplot\n",
-        t1->phi_0, fit_title(t1->fit_z4).c_str(), t2->phi_0, fit_title(t2->fit_z4).c_str(),
-        t1->phi_0, t2->phi_0);
-    scripts.emplace_back("fig1", std::string(preamble) +
+  // A figure of the default size.
+  void add(const std::string& name, const std::string& body) {
+    scripts.emplace_back(name, std::string(preamble) + "set output '" + name + ".png'\n" + body);
+  }
+  fs::path data(const std::string& file) const { return dir / "data" / file; }
+};
+
+// Writes a compression test's rows and its Eq. 4 fit (evaluated at the measured φ and Z⁴).
+void write_compression(const CompressionTest& t, const fs::path& path) {
+  auto out = data_file(path);
+  out << "# phi p z z4 p_fit_z4\n";
+  for (std::size_t k = 0; k < t.phi.size(); ++k) {
+    const double fit = t.fit_z4.converged && t.phi[k] > t.fit_z4.law.phi_j
+                           ? jamming_pressure(t.fit_z4.law, t.phi[k], t.z4[k])
+                           : NAN;
+    out << t.phi[k] << ' ' << t.pressure[k] << ' ' << t.z[k] << ' ' << t.z4[k] << ' ' << fit
+        << '\n';
+  }
+}
+
+// Fig. 1: two compressions (φ_0 nearest the paper's two) with their fits.
+void figure_1(const CampaignAnalysis& a, Figures& f) {
+  const auto& [first, second] = paper::reference_compressions;
+  const CompressionTest* t1 = reference_test(a, first.phi_0);
+  const CompressionTest* t2 = reference_test(a, second.phi_0);
+  write_compression(*t1, f.data("fig1_a.dat"));
+  write_compression(*t2, f.data("fig1_b.dat"));
+  const std::string phi_j1 = written(first.phi_j), phi_j2 = written(second.phi_j);
+  const std::string body =
+      "set multiplot layout 1,2\n"
+      "set xlabel 'solid fraction {/Symbol f}'\nset ylabel \"p' = p/E\"\n"
+      "set logscale y\nset format y '10^{%L}'\nset yrange [1e-7:0.05]\n"
+      "set title \"p'–{/Symbol f} and Eq. 4 fits (C = Z^4); dashed: the paper's "
+      "{/Symbol f}_j = " +
+      phi_j1 + ", " + phi_j2 + "\"\nset arrow 1 from " + phi_j1 + ", graph 0 to " + phi_j1 +
+      ", graph 1 nohead dt 2 lc rgb 'gray40'\nset arrow 2 from " + phi_j2 + ", graph 0 to " +
+      phi_j2 +
+      ", graph 1 nohead dt 2 lc rgb 'gray40'\n"
+      "plot 'data/fig1_a.dat' u 1:2 w p pt 7 ps 0.4 t '{/Symbol f}_0 = " +
+      fixed(t1->phi_0, 4) + "', '' u 1:5 w l lw 2 t '" + fit_title(t1->fit_z4) +
+      "', 'data/fig1_b.dat' u 1:2 w p pt 5 ps 0.4 t '{/Symbol f}_0 = " + fixed(t2->phi_0, 4) +
+      "', '' u 1:5 w l lw 2 t '" + fit_title(t2->fit_z4) +
+      "'\nunset logscale y\nset format y '%g'\nset yrange [*:*]\nset ylabel 'Z^4'\n"
+      "set title 'coordination without rattlers'\n"
+      "plot 'data/fig1_a.dat' u 1:4 w p pt 7 ps 0.4 t '{/Symbol f}_0 = " +
+      fixed(t1->phi_0, 4) +
+      "', 'data/fig1_b.dat' u 1:4 w p pt 5 ps 0.4 t '{/Symbol f}_0 = " + fixed(t2->phi_0, 4) +
+      "'\nunset multiplot\n";
+  f.scripts.emplace_back("fig1", std::string(preamble) +
                                      "set terminal pngcairo size 1400,600 font 'Sans,12'\n"
                                      "set output 'fig1.png'\n" +
                                      body);
+}
 
-    // Fig. 2a: φ_j against φ_0.
-    auto out = data_file(dir / "data" / "fig2a.dat");
-    out << "# phi_0 phi_j_z4 error phi_j_z phi_j_threshold\n";
-    for (const auto& t : a.compressions) {
-      out << t.phi_0 << ' ' << t.fit_z4.law.phi_j << ' ' << t.fit_z4.standard_error.phi_j << ' '
-          << t.fit_z.law.phi_j << ' ' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << '\n';
-    }
-    char body2[1024];
-    std::snprintf(body2, sizeof body2,
-                  "set xlabel 'initial solid fraction {/Symbol f}_0'\n"
-                  "set ylabel 'jamming density {/Symbol f}_j'\n"
-                  "set title 'jamming density against insertion density'\n"
-                  "plot 'data/fig2a.dat' u 1:2:3 w yerrorbars pt 7 t 'Eq. 4, C = Z^4', "
-                  "'' u 1:4 w p pt 6 t 'Eq. 4, C = Z', '' u 1:5 w p pt 2 t \"first p' > 1e-5\", "
-                  "0.575 w l dt 2 lc rgb 'gray' t 'paper {/Symbol f}_{jm}', "
-                  "%s '-' w p pt 9 ps 2 lc rgb 'red' t 'paper reference'\n"
-                  "0.5233 0.5779\n0.5762 0.5924\ne\n",
-                  std::isfinite(a.phi_jm.phi_jm)
-                      ? (std::to_string(a.phi_jm.phi_jm) +
-                         " w l lw 2 lc rgb 'black' t 'this campaign {/Symbol f}_{jm}', ")
-                            .c_str()
-                      : "");
-    add("fig2a", body2);
-  } else {
-    notes.push_back("figures 1, 2a: no compression test in the store");
+// Fig. 2a: φ_j against φ_0.
+void figure_2a(const CampaignAnalysis& a, Figures& f) {
+  auto out = data_file(f.data("fig2a.dat"));
+  out << "# phi_0 phi_j_z4 error phi_j_z phi_j_threshold\n";
+  for (const auto& t : a.compressions) {
+    out << t.phi_0 << ' ' << t.fit_z4.law.phi_j << ' ' << t.fit_z4.standard_error.phi_j << ' '
+        << t.fit_z.law.phi_j << ' ' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << '\n';
   }
+  const std::string this_campaign =
+      std::isfinite(a.phi_jm.phi_jm)
+          ? std::to_string(a.phi_jm.phi_jm) +
+                " w l lw 2 lc rgb 'black' t 'this campaign {/Symbol f}_{jm}', "
+          : "";
+  std::string reference_points;
+  for (const auto& r : paper::reference_compressions) {
+    reference_points += written(r.phi_0) + " " + written(r.phi_j) + "\n";
+  }
+  f.add("fig2a",
+        "set xlabel 'initial solid fraction {/Symbol f}_0'\n"
+        "set ylabel 'jamming density {/Symbol f}_j'\n"
+        "set title 'jamming density against insertion density'\n"
+        "plot 'data/fig2a.dat' u 1:2:3 w yerrorbars pt 7 t 'Eq. 4, C = Z^4', "
+        "'' u 1:4 w p pt 6 t 'Eq. 4, C = Z', '' u 1:5 w p pt 2 t \"first p' > 1e-5\", " +
+            written(paper::minimal_jamming_density) +
+            " w l dt 2 lc rgb 'gray' t 'paper {/Symbol f}_{jm}', " + this_campaign +
+            "'-' w p pt 9 ps 2 lc rgb 'red' t 'paper reference'\n" + reference_points + "e\n");
+}
 
-  // The loosest and densest jammed lines, drawn in Fig. 2b, 4 and 6.
-  std::string lines;
-  if (a.loosest && a.densest) {
-    write_compression(a.compressions[*a.loosest], dir / "data" / "loosest.dat");
-    write_compression(a.compressions[*a.densest], dir / "data" / "densest.dat");
-    char text[512];
-    std::snprintf(text, sizeof text,
-                  "'data/loosest.dat' u 1:2 w l lw 2 lc rgb 'blue' t 'loosest jammed "
-                  "({/Symbol f}_j = %.4f)', 'data/densest.dat' u 1:2 w l lw 2 lc rgb 'red' t "
-                  "'densest jammed ({/Symbol f}_j = %.4f)'",
-                  a.compressions[*a.loosest].fit_z4.law.phi_j,
-                  a.compressions[*a.densest].fit_z4.law.phi_j);
-    lines = text;
+// The loosest and densest jammed lines as plot items (drawn in Fig. 2b, 3b, 4 and 6), followed
+// by ", "; empty without them.
+std::string jammed_lines(const CampaignAnalysis& a, const Figures& f) {
+  if (!a.loosest || !a.densest) {
+    return "";
   }
-  const std::string pressure_axes =
-      "set xlabel 'solid fraction {/Symbol f}'\nset ylabel \"p' = p/E\"\n"
-      "set logscale y\nset format y '10^{%L}'\nset yrange [1e-6:1]\n"
-      "set key top left font ',10'\n";
+  write_compression(a.compressions[*a.loosest], f.data("loosest.dat"));
+  write_compression(a.compressions[*a.densest], f.data("densest.dat"));
+  return "'data/loosest.dat' u 1:2 w l lw 2 lc rgb 'blue' t 'loosest jammed ({/Symbol f}_j = " +
+         fixed(a.compressions[*a.loosest].fit_z4.law.phi_j, 4) +
+         ")', 'data/densest.dat' u 1:2 w l lw 2 lc rgb 'red' t 'densest jammed ({/Symbol f}_j = " +
+         fixed(a.compressions[*a.densest].fit_z4.law.phi_j, 4) + ")', ";
+}
 
-  // Fig. 2b and 4: specimens between the lines.
-  {
-    auto dense = data_file(dir / "data" / "specimens.dat");
-    dense << "# phi p set\n";
-    for (const auto& s : a.specimens) {
-      dense << s.phi << ' ' << std::max(s.pressure, 1e-9) << ' ' << s.label.set << '\n';
-    }
+// The saved specimens with their roles (Fig. 2b, 3b and 4 draw them).
+void write_specimens(const CampaignAnalysis& a, const Figures& f) {
+  auto out = data_file(f.data("specimens.dat"));
+  out << "# phi p role\n";
+  for (const auto& s : a.specimens) {
+    out << s.phi << ' ' << std::max(s.pressure, 1e-9) << ' ' << campaign::role_name(s.role) << '\n';
   }
-  if (!a.specimens.empty()) {
-    add("fig2b", pressure_axes + "set title 'saved specimens between the jammed lines'\nplot " +
-                     (lines.empty() ? "" : lines + ", ") +
+}
+
+// Fig. 2b and 4: the specimens between the jammed lines; Fig. 4 tells the loose ones apart.
+void figures_2b_and_4(const std::string& lines, Figures& f) {
+  f.add("fig2b", std::string(pressure_axes) +
+                     "set title 'saved specimens between the jammed lines'\nplot " + lines +
                      "'data/specimens.dat' u 1:2 w p pt 7 ps 0.8 t 'specimens'\n");
-    add("fig4", pressure_axes + "set title 'all specimens'\nplot " +
-                    (lines.empty() ? "" : lines + ", ") +
-                    "'data/specimens.dat' u 1:(strstrt(strcol(3),'loose') > 0 ? $2 : 1/0) w p "
-                    "pt 7 ps 0.8 t 'specimens of loose sets', '' u 1:(strstrt(strcol(3),'loose') "
-                    "> 0 ? 1/0 : $2) w p pt 5 ps 0.8 t 'other specimens'\n");
-  } else {
-    notes.push_back("figures 2b, 4: no saved specimen in the store");
-  }
+  f.add("fig4", std::string(pressure_axes) + "set title 'all specimens'\nplot " + lines +
+                    "'data/specimens.dat' u 1:(strcol(3) eq 'loose_specimen' ? $2 : 1/0) w p "
+                    "pt 7 ps 0.8 t 'loose specimens', '' u 1:(strcol(3) eq 'loose_specimen' "
+                    "? 1/0 : $2) w p pt 5 ps 0.8 t 'other specimens'\n");
+}
 
-  // Fig. 3a: p' against μ_0, one series per φ_0l; Fig. 3b: specimens and two unloading curves.
-  if (!a.friction.empty()) {
-    std::map<double, std::vector<const FrictionPoint*>> by_phi;
-    for (const auto& f : a.friction) {
-      by_phi[f.phi_0l].push_back(&f);
+// Fig. 3a: p' against μ_0, one series per φ_0l.
+void figure_3a(const CampaignAnalysis& a, Figures& f) {
+  std::map<double, std::vector<const FrictionPoint*>> by_phi;
+  for (const auto& point : a.friction) {
+    by_phi[point.phi_0l].push_back(&point);
+  }
+  std::string plot = "plot ";
+  int block = 0;
+  auto out = data_file(f.data("fig3a.dat"));
+  for (const auto& [phi, points] : by_phi) {
+    out << "# phi_0l = " << phi << "\n";
+    for (const auto* point : points) {
+      out << point->mu_0 << ' ' << std::max(point->pressure, 1e-9) << '\n';
     }
-    std::string plot = "plot ";
-    int block = 0;
-    auto out = data_file(dir / "data" / "fig3a.dat");
-    for (const auto& [phi, points] : by_phi) {
-      out << "# phi_0l = " << phi << "\n";
-      for (const auto* f : points) {
-        out << f->mu_0 << ' ' << std::max(f->pressure, 1e-9) << '\n';
-      }
-      out << "\n\n";
-      plot += std::string(block ? ", " : "") + "'data/fig3a.dat' index " + std::to_string(block) +
-              " u 1:2 w lp pt 7 t '{/Symbol f}_{0l} = " + std::to_string(phi).substr(0, 4) + "'";
-      ++block;
-    }
-    add("fig3a",
+    out << "\n\n";
+    plot += std::string(block ? ", " : "") + "'data/fig3a.dat' index " + std::to_string(block) +
+            " u 1:2 w lp pt 7 t '{/Symbol f}_{0l} = " + std::to_string(phi).substr(0, 4) + "'";
+    ++block;
+  }
+  f.add("fig3a",
         "set xlabel 'friction during preparation {/Symbol m}_0'\nset ylabel \"p' = p/E\"\n"
         "set logscale xy\nset format y '10^{%L}'\nset format x '10^{%L}'\n"
         "set title \"pressure after the {/Symbol m} = 0.5 relaxation (paper: zero below a "
         "critical {/Symbol m}_0, peak at 0.5)\"\nset arrow from 0.5, graph 0 to 0.5, graph 1 "
         "nohead dt 2\n" +
             plot + "\n");
-  } else {
-    notes.push_back("figure 3a: no varying-friction job in the store");
-  }
-  if (!a.unloading.empty()) {
-    auto out = data_file(dir / "data" / "fig3b.dat");
-    for (std::size_t k = 0; k < std::min<std::size_t>(2, a.unloading.size()); ++k) {
-      for (std::size_t i = 0; i < a.unloading[k].phi.size(); ++i) {
-        out << a.unloading[k].phi[i] << ' ' << std::max(a.unloading[k].pressure[i], 1e-9) << '\n';
-      }
-      out << "\n\n";
+}
+
+// Fig. 3b: the specimens and two unloading curves.
+void figure_3b(const CampaignAnalysis& a, const std::string& lines, Figures& f) {
+  auto out = data_file(f.data("fig3b.dat"));
+  for (std::size_t k = 0; k < std::min<std::size_t>(2, a.unloading.size()); ++k) {
+    for (std::size_t i = 0; i < a.unloading[k].phi.size(); ++i) {
+      out << a.unloading[k].phi[i] << ' ' << std::max(a.unloading[k].pressure[i], 1e-9) << '\n';
     }
-    add("fig3b", pressure_axes +
+    out << "\n\n";
+  }
+  f.add("fig3b", std::string(pressure_axes) +
                      "set title 'varying-friction specimens and two unloading curves'\nplot " +
-                     (lines.empty() ? "" : lines + ", ") +
+                     lines +
                      "'data/fig3b.dat' index 0 w l lw 2 t 'unloading 1', '' index 1 w l lw 2 t "
                      "'unloading 2', 'data/specimens.dat' u 1:2 w p pt 7 ps 0.8 t 'specimens'\n");
-  } else {
-    notes.push_back("figure 3b: no expansion (unloading) in the store");
-  }
+}
 
-  // Fig. 5: stress components of one isochoric test (steady, b nearest 0.5) against ε_1.
+// The shear test Fig. 5 shows: a steady one, b nearest 0.5.
+const CriticalState* shear_example(const CampaignAnalysis& a) {
   const CriticalState* example = nullptr;
   for (const auto& s : a.critical_states) {
     const bool better = !example || (s.steady.status == SteadyStateStatus::steady &&
@@ -243,150 +257,190 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
       example = &s;
     }
   }
-  if (example) {
-    auto out = data_file(dir / "data" / "fig5.dat");
-    out << "# eps1 sxx syy szz p q\n";
-    for (std::size_t k = 0; k < example->axial_strain.size(); ++k) {
-      const auto& s = example->stress[k];
-      out << example->axial_strain[k] << ' ' << s[0] << ' ' << s[1] << ' ' << s[2] << ' '
-          << example->pressure_series[k] << ' ' << example->deviatoric_series[k] << '\n';
-    }
-    char title[256];
-    std::snprintf(
-        title, sizeof title, "set title 'isochoric shear, b = %.2f, {/Symbol f} = %.4f (%s %zu)'\n",
-        example->b, example->phi, plain_text(example->label.set).c_str(), example->label.set_index);
-    add("fig5", std::string(title) +
+  return example;
+}
+
+// Fig. 5: the stress components of one isochoric test against ε_1.
+void figure_5(const CriticalState& example, Figures& f) {
+  auto out = data_file(f.data("fig5.dat"));
+  out << "# eps1 sxx syy szz p q\n";
+  for (std::size_t k = 0; k < example.axial_strain.size(); ++k) {
+    const auto& s = example.stress[k];
+    out << example.axial_strain[k] << ' ' << s[0] << ' ' << s[1] << ' ' << s[2] << ' '
+        << example.pressure_series[k] << ' ' << example.deviatoric_series[k] << '\n';
+  }
+  f.add("fig5", "set title 'isochoric shear, b = " + fixed(example.b, 2) +
+                    ", {/Symbol f} = " + fixed(example.phi, 4) + " (" +
+                    plain_text(example.label.set) + " " + std::to_string(example.label.set_index) +
+                    ")'\n"
                     "set xlabel 'axial strain {/Symbol e}_1'\nset ylabel 'stress / E'\n"
                     "plot 'data/fig5.dat' u 1:2 w l lw 2 t '{/Symbol s}_{11}', '' u 1:3 w l lw 2 "
                     "t '{/Symbol s}_{22}', '' u 1:4 w l lw 2 t '{/Symbol s}_{33}', '' u 1:5 w l "
                     "lw 2 dt 2 t \"p'\", '' u 1:6 w l lw 2 dt 3 t 'q'\n");
-  } else {
-    notes.push_back("figure 5: no shear test in the store");
-  }
+}
 
-  // Fig. 6: critical states and liquefied ends against the loosest jammed line.
-  if (!a.critical_states.empty()) {
-    std::string continued;
-    if (a.loosest_line.first.size() >= 2) {
-      auto line = data_file(dir / "data" / "loosest_line.dat");
-      for (std::size_t k = 0; k < a.loosest_line.first.size(); ++k) {
-        if (a.loosest_line.second[k] >= a.loosest_line_measured_to) {
-          line << a.loosest_line.first[k] << ' ' << a.loosest_line.second[k] << '\n';
-        }
+// The critical state line as a plot item over the pressures of the states it was fitted to
+// (extrapolated, φ_c + λ p'^ξ says nothing: its φ_c is the least constrained of the three).
+std::string critical_state_line_item(const CampaignAnalysis& a) {
+  if (!a.critical_state_line.converged) {
+    return "";
+  }
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  for (const auto& s : a.critical_states) {
+    if (s.steady.status == SteadyStateStatus::steady) {
+      lowest = std::min(lowest, s.pressure);
+      highest = std::max(highest, s.pressure);
+    }
+  }
+  const auto& law = a.critical_state_line.law;
+  return ", [x=" + exact(lowest) + ":" + exact(highest) + "] '+' u (" + exact(law.phi_c) + " + " +
+         exact(law.lambda) + " * $1**" + exact(law.xi) +
+         "):1 w l lw 2 dt 2 lc rgb 'black' t 'critical state line (fit, over its points)'";
+}
+
+// Fig. 6: the critical states and liquefied ends against the loosest jammed line.
+void figure_6(const CampaignAnalysis& a, const std::string& lines, Figures& f) {
+  std::string continued;
+  if (a.loosest_line.first.size() >= 2) {
+    auto line = data_file(f.data("loosest_line.dat"));
+    for (std::size_t k = 0; k < a.loosest_line.first.size(); ++k) {
+      if (a.loosest_line.second[k] >= a.loosest_line_measured_to) {
+        line << a.loosest_line.first[k] << ' ' << a.loosest_line.second[k] << '\n';
       }
-      continued =
-          ", 'data/loosest_line.dat' w l lw 2 dt 2 lc rgb 'blue' t 'loosest jammed, "
-          "continued by its Eq. 4 fit'";
     }
-    auto out = data_file(dir / "data" / "fig6.dat");
-    out << "# phi p kind(0 steady, 1 liquefied, 2 other)\n";
-    for (const auto& s : a.critical_states) {
-      const int kind = s.steady.status == SteadyStateStatus::steady ? 0 : s.liquefied ? 1 : 2;
-      out << s.phi << ' ' << std::max(s.pressure, 1e-9) << ' ' << kind << '\n';
-    }
-    std::string csl;
-    if (a.critical_state_line.converged) {
-      // Drawn over the pressures of the states it was fitted to: extrapolated, φ_c + λ p'^ξ
-      // says nothing (its φ_c is the least constrained of the three).
-      double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
-      for (const auto& s : a.critical_states) {
-        if (s.steady.status == SteadyStateStatus::steady) {
-          lowest = std::min(lowest, s.pressure);
-          highest = std::max(highest, s.pressure);
-        }
-      }
-      const auto& law = a.critical_state_line.law;
-      csl = ", [x=" + exact(lowest) + ":" + exact(highest) + "] '+' u (" + exact(law.phi_c) +
-            " + " + exact(law.lambda) + " * $1**" + exact(law.xi) +
-            "):1 w l lw 2 dt 2 lc rgb 'black' t 'critical state line (fit, over its points)'";
-    }
-    add("fig6", pressure_axes +
+    continued =
+        ", 'data/loosest_line.dat' w l lw 2 dt 2 lc rgb 'blue' t 'loosest jammed, "
+        "continued by its Eq. 4 fit'";
+  }
+  auto out = data_file(f.data("fig6.dat"));
+  out << "# phi p kind(0 steady, 1 liquefied, 2 other)\n";
+  for (const auto& s : a.critical_states) {
+    const int kind = s.steady.status == SteadyStateStatus::steady ? 0 : s.liquefied ? 1 : 2;
+    out << s.phi << ' ' << std::max(s.pressure, 1e-9) << ' ' << kind << '\n';
+  }
+  f.add("fig6", std::string(pressure_axes) +
                     "set title 'critical states against the loosest jammed line'\n"
                     "set label 1 'liquefied ends drawn at 1e-6' at graph 0.02, graph 0.04\n"
                     "plot " +
-                    (lines.empty() ? "" : lines + ", ") +
+                    lines +
                     "'data/fig6.dat' u 1:($3 == 0 ? $2 : 1/0) w p pt 7 ps 1.2 t 'critical "
                     "states', '' u 1:($3 == 1 ? 1e-6 : 1/0) w p pt 6 ps 1.2 t 'liquefied', '' u "
                     "1:($3 == 2 ? $2 : 1/0) w p pt 3 t 'not steady'" +
-                    continued + csl + "\n");
-  } else {
-    notes.push_back("figure 6: no shear test in the store");
-  }
+                    continued + critical_state_line_item(a) + "\n");
+}
 
-  // Fig. 7: the octahedral plane with the fitted envelopes.
+// Writes the steady critical states in the octahedral plane; returns how many.
+std::size_t write_octahedral_points(const CampaignAnalysis& a, const Figures& f) {
+  auto out = data_file(f.data("fig7_points.dat"));
   std::size_t steady = 0;
-  {
-    auto out = data_file(dir / "data" / "fig7_points.dat");
-    for (const auto& s : a.critical_states) {
-      if (s.steady.status == SteadyStateStatus::steady && s.pressure > 0.0) {
-        const OctahedralPoint pt = octahedral_point(s.principal);
-        out << pt.x << ' ' << pt.y << '\n';
-        ++steady;
-      }
+  for (const auto& s : a.critical_states) {
+    if (s.steady.status == SteadyStateStatus::steady && s.pressure > 0.0) {
+      const OctahedralPoint pt = octahedral_point(s.principal);
+      out << pt.x << ' ' << pt.y << '\n';
+      ++steady;
     }
   }
-  if (steady > 0) {
-    auto out = data_file(dir / "data" / "fig7_envelopes.dat");
-    // The paper's envelope: Mohr–Coulomb with sin φ = 0.358 (about 21°).
-    EnvelopeFit paper;
-    paper.constant = 0.358;
-    paper.converged = true;
-    const std::pair<FailureCriterion, const EnvelopeFit*> fits[4] = {
-        {FailureCriterion::mohr_coulomb, &a.mohr_coulomb},
-        {FailureCriterion::lade_duncan, &a.lade_duncan},
-        {FailureCriterion::matsuoka_nakai, &a.matsuoka_nakai},
-        {FailureCriterion::mohr_coulomb, &paper}};
-    for (const auto& [criterion, fit] : fits) {
-      for (int k = 0; k <= 360 && fit->converged; ++k) {
-        const double angle = 2.0 * std::numbers::pi * k / 360.0;
-        // The envelopes have the six-fold symmetry of the principal stresses: fold into
-        // [0, π/3] for the radius.
-        double folded = std::fmod(angle, 2.0 * std::numbers::pi / 3.0);
-        if (folded > std::numbers::pi / 3.0) {
-          folded = 2.0 * std::numbers::pi / 3.0 - folded;
-        }
-        const double r = envelope_radius(criterion, fit->constant, folded);
-        out << r * std::sin(angle) << ' ' << r * std::cos(angle) << '\n';
+  return steady;
+}
+
+// Fig. 7: the critical states in the octahedral plane with the fitted envelopes and the
+// paper's.
+void figure_7(const CampaignAnalysis& a, Figures& f) {
+  auto out = data_file(f.data("fig7_envelopes.dat"));
+  EnvelopeFit paper_envelope;
+  paper_envelope.constant = paper::sin_friction_angle;
+  paper_envelope.converged = true;
+  const std::pair<FailureCriterion, const EnvelopeFit*> fits[4] = {
+      {FailureCriterion::mohr_coulomb, &a.mohr_coulomb},
+      {FailureCriterion::lade_duncan, &a.lade_duncan},
+      {FailureCriterion::matsuoka_nakai, &a.matsuoka_nakai},
+      {FailureCriterion::mohr_coulomb, &paper_envelope}};
+  for (const auto& [criterion, fit] : fits) {
+    for (int k = 0; k <= 360 && fit->converged; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / 360.0;
+      // The envelopes have the six-fold symmetry of the principal stresses: fold into [0, π/3]
+      // for the radius.
+      double folded = std::fmod(angle, 2.0 * std::numbers::pi / 3.0);
+      if (folded > std::numbers::pi / 3.0) {
+        folded = 2.0 * std::numbers::pi / 3.0 - folded;
       }
-      out << "\n\n";
+      const double r = envelope_radius(criterion, fit->constant, folded);
+      out << r * std::sin(angle) << ' ' << r * std::cos(angle) << '\n';
     }
-    char title[256];
-    std::snprintf(title, sizeof title,
-                  "set title 'critical states in the octahedral plane (MC: %.1f°; paper about "
-                  "21°)'\n",
-                  a.friction_angle.degrees);
-    add("fig7", std::string(title) +
+    out << "\n\n";
+  }
+  const std::string paper_angle = fixed(paper::friction_angle_deg, 0) + "°";
+  f.add("fig7", "set title 'critical states in the octahedral plane (MC: " +
+                    fixed(a.friction_angle.degrees, 1) + "°; paper about " + paper_angle +
+                    ")'\n"
                     "set size square\nset key outside right top\n"
                     "set xlabel '(σ_2 − σ_3)/(√2 p)'\n"
                     "set ylabel '(2σ_1 − σ_2 − σ_3)/(√6 p)'\nset xrange [-0.8:0.8]\n"
                     "set yrange [-0.8:0.8]\n"
                     "plot 'data/fig7_envelopes.dat' index 0 w l lw 2 t 'Mohr–Coulomb', '' "
                     "index 1 w l lw 2 t 'Lade–Duncan', '' index 2 w l lw 2 t 'Matsuoka–Nakai', "
-                    "'' index 3 w l lw 1 dt 2 lc rgb 'gray40' t 'paper: Mohr–Coulomb, 21°', "
-                    "'data/fig7_points.dat' w p pt 7 ps 1.2 lc rgb 'black' t 'critical states'\n");
-  } else {
-    notes.push_back("figure 7: no steady critical state in the store");
-  }
+                    "'' index 3 w l lw 1 dt 2 lc rgb 'gray40' t 'paper: Mohr–Coulomb, " +
+                    paper_angle +
+                    "', 'data/fig7_points.dat' w p pt 7 ps 1.2 lc rgb 'black' t 'critical "
+                    "states'\n");
+}
 
-  for (const auto& [name, text] : scripts) {
-    std::ofstream(dir / (name + ".gp")) << text;
+// Writes the scripts and runs gnuplot on each; returns the PNGs made.
+std::vector<std::string> run_gnuplot(const Figures& f) {
+  for (const auto& [name, text] : f.scripts) {
+    std::ofstream(f.dir / (name + ".gp")) << text;
   }
   std::vector<std::string> produced;
   if (!gnuplot_available()) {
-    notes.push_back("gnuplot not installed (apt-get install gnuplot-nox): the scripts are in " +
-                    dir.string() + ", no PNG was made");
+    f.notes.push_back("gnuplot not installed (apt-get install gnuplot-nox): the scripts are in " +
+                      f.dir.string() + ", no PNG was made");
     return produced;
   }
-  for (const auto& [name, text] : scripts) {
+  for (const auto& [name, text] : f.scripts) {
     const std::string command =
-        "cd '" + dir.string() + "' && gnuplot '" + name + ".gp' > '" + name + ".log' 2>&1";
-    if (std::system(command.c_str()) == 0 && fs::exists(dir / (name + ".png"))) {
+        "cd '" + f.dir.string() + "' && gnuplot '" + name + ".gp' > '" + name + ".log' 2>&1";
+    if (std::system(command.c_str()) == 0 && fs::exists(f.dir / (name + ".png"))) {
       produced.push_back("figures/" + name + ".png");
     } else {
-      notes.push_back("gnuplot failed on " + name + ".gp (see figures/" + name + ".log)");
+      f.notes.push_back("gnuplot failed on " + name + ".gp (see figures/" + name + ".log)");
     }
   }
   return produced;
+}
+
+}  // namespace
+
+std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path& folder,
+                                       std::vector<std::string>& notes) {
+  Figures f{folder / "figures", notes, {}};
+  fs::create_directories(f.dir / "data");
+  // Draws a figure when its data are there, else says what is missing.
+  const auto draw = [&](bool has_data, const char* missing, const auto& figure) {
+    if (has_data) {
+      figure();
+    } else {
+      notes.push_back(missing);
+    }
+  };
+  draw(!a.compressions.empty(), "figures 1, 2a: no compression test in the store", [&] {
+    figure_1(a, f);
+    figure_2a(a, f);
+  });
+  const std::string lines = jammed_lines(a, f);
+  write_specimens(a, f);
+  draw(!a.specimens.empty(), "figures 2b, 4: no saved specimen in the store",
+       [&] { figures_2b_and_4(lines, f); });
+  draw(!a.friction.empty(), "figure 3a: no varying-friction job in the store",
+       [&] { figure_3a(a, f); });
+  draw(!a.unloading.empty(), "figure 3b: no expansion (unloading) in the store",
+       [&] { figure_3b(a, lines, f); });
+  const CriticalState* example = shear_example(a);
+  draw(example != nullptr, "figure 5: no shear test in the store", [&] { figure_5(*example, f); });
+  draw(!a.critical_states.empty(), "figure 6: no shear test in the store",
+       [&] { figure_6(a, lines, f); });
+  draw(write_octahedral_points(a, f) > 0, "figure 7: no steady critical state in the store",
+       [&] { figure_7(a, f); });
+  return run_gnuplot(f);
 }
 
 }  // namespace jam::analysis

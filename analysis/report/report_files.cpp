@@ -1,10 +1,11 @@
 #include "report/report_files.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
 #include <sstream>
 
 #include "export/atomic_text_file.hpp"
+#include "report/paper_values.hpp"
 
 namespace jam::analysis {
 
@@ -57,45 +58,47 @@ const char* status_text(SteadyStateStatus s) {
   return "too_short";
 }
 
+// x to digits significant digits ("—" when it is no number).
 std::string value(double x, int digits = 4) {
   if (!std::isfinite(x)) {
     return "—";
   }
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*g", digits, x);
-  return text;
+  std::ostringstream text;
+  text << std::setprecision(digits) << x;
+  return text.str();
 }
 
 std::string with_error(double x, double error, int digits = 4) {
   return std::isfinite(error) ? value(x, digits) + " ± " + value(error, 2) : value(x, digits);
 }
 
-}  // namespace
+json campaign_json(const CampaignAnalysis& a) {
+  return {{"name", a.campaign_name},
+          {"hash", a.campaign_hash},
+          {"store", a.store_path},
+          {"jobs", a.jobs},
+          {"done", a.done},
+          {"failed", a.failed},
+          {"pending", a.pending},
+          {"failures", a.failures},
+          {"grains", {a.smallest_specimen, a.largest_specimen}},
+          {"loading_rates", a.loading_rates}};
+}
 
-json report_json(const CampaignAnalysis& a) {
-  json report;
-  report["campaign"] = {{"name", a.campaign_name},
-                        {"hash", a.campaign_hash},
-                        {"store", a.store_path},
-                        {"jobs", a.jobs},
-                        {"done", a.done},
-                        {"failed", a.failed},
-                        {"pending", a.pending},
-                        {"failures", a.failures},
-                        {"grains", {a.smallest_specimen, a.largest_specimen}},
-                        {"loading_rates", a.loading_rates}};
-  report["phi_jm"] = number(a.phi_jm.phi_jm);
-  report["phi_jm_detail"] = {
-      {"definition",
-       "mean phi_j (Eq. 4 fit with C = Z4) of the compression tests on the plateau of "
-       "phi_j(phi_0), phi_0 <= knee, the knee found by a constant-then-linear least-squares fit; "
-       "tests whose compression reaches p' >= 0.01; error by bootstrap over tests"},
-      {"standard_error", number(a.phi_jm.standard_error)},
-      {"knee", number(a.phi_jm.knee)},
-      {"slope_above_knee", number(a.phi_jm.slope)},
-      {"plateau_tests", a.phi_jm.plateau_tests},
-      {"bootstrap_resamples", a.phi_jm.bootstrap_resamples},
-      {"reason", a.phi_jm.reason}};
+json phi_jm_detail_json(const CampaignAnalysis& a) {
+  return {{"definition",
+           "mean phi_j (Eq. 4 fit with C = Z4) of the compression tests on the plateau of "
+           "phi_j(phi_0), phi_0 <= knee, the knee found by a constant-then-linear least-squares "
+           "fit; tests whose compression reaches p' >= 0.01; error by bootstrap over tests"},
+          {"standard_error", number(a.phi_jm.standard_error)},
+          {"knee", number(a.phi_jm.knee)},
+          {"slope_above_knee", number(a.phi_jm.slope)},
+          {"plateau_tests", a.phi_jm.plateau_tests},
+          {"bootstrap_resamples", a.phi_jm.bootstrap_resamples},
+          {"reason", a.phi_jm.reason}};
+}
+
+json jamming_json(const CampaignAnalysis& a) {
   json jamming = json::array();
   for (const auto& t : a.compressions) {
     jamming.push_back({{"job", label_json(t.label)},
@@ -111,64 +114,55 @@ json report_json(const CampaignAnalysis& a) {
                        {"gamma_p", number(t.fit_z4.law.gamma_p)},
                        {"z_j", number(t.fit_z4.z_j)}});
   }
-  report["jamming"] = jamming;
-  report["jamming_detail"] = {
-      {"law", "p' = (phi C / phi_j) p_0 ln(phi/phi_j) [1 - gamma_p ln(phi/phi_j)] (Eq. 4)"},
-      {"window",
-       "p' in [1e-6, 0.02] on the jammed branch (the rows with a load-bearing network, "
-       "Z4 > 0, for both C variants), residuals relative to p'"},
-      {"threshold", jamming_threshold_pressure}};
-  const auto& csl = a.critical_state_line;
-  report["critical_state_line"] = {{"form", "phi = phi_c + lambda * (p')^xi"},
-                                   {"phi_c", number(csl.law.phi_c)},
-                                   {"phi_c_error", number(csl.standard_error.phi_c)},
-                                   {"lambda", number(csl.law.lambda)},
-                                   {"lambda_error", number(csl.standard_error.lambda)},
-                                   {"xi", number(csl.law.xi)},
-                                   {"xi_error", number(csl.standard_error.xi)},
-                                   {"rms_residual_phi", number(csl.rms_residual)},
-                                   {"points", csl.points},
-                                   {"converged", csl.converged},
-                                   {"reason", csl.reason}};
+  return jamming;
+}
+
+json critical_state_line_json(const CriticalStateLineFit& csl) {
+  return {{"form", "phi = phi_c + lambda * (p')^xi"},
+          {"phi_c", number(csl.law.phi_c)},
+          {"phi_c_error", number(csl.standard_error.phi_c)},
+          {"lambda", number(csl.law.lambda)},
+          {"lambda_error", number(csl.standard_error.lambda)},
+          {"xi", number(csl.law.xi)},
+          {"xi_error", number(csl.standard_error.xi)},
+          {"rms_residual_phi", number(csl.rms_residual)},
+          {"points", csl.points},
+          {"converged", csl.converged},
+          {"reason", csl.reason}};
+}
+
+json critical_states_json(const CampaignAnalysis& a) {
   json states = json::array();
   for (const auto& s : a.critical_states) {
-    states.push_back({{"job", label_json(s.label)},
-                      {"source_set", s.source_set},
-                      {"b", s.b},
-                      {"status", status_text(s.steady.status)},
-                      {"liquefied", s.liquefied},
-                      {"phi", s.phi},
-                      {"p", s.pressure},
-                      {"q", s.deviatoric},
-                      {"principal_stresses", {s.principal[0], s.principal[1], s.principal[2]}},
-                      {"window", {number(s.steady.strain_begin), number(s.steady.strain_end)}},
-                      {"shear_stage_outcome", s.runner_outcome}});
+    states.push_back(
+        {{"job", label_json(s.label)},
+         {"source_set", s.source_set},
+         {"b", s.b},
+         {"status", status_text(s.steady.status)},
+         {"liquefied", s.liquefied},
+         {"phi", s.phi},
+         {"p", s.pressure},
+         {"q", s.deviatoric},
+         {"principal_stresses", {s.principal[0], s.principal[1], s.principal[2]}},
+         {"window", {number(s.steady.strain_begin), number(s.steady.strain_end)}},
+         {"shear_stage_outcome", s.runner_outcome ? core::outcome_name(*s.runner_outcome) : ""}});
   }
-  report["critical_states"] = states;
-  report["critical_states_detail"] = {
-      {"test",
-       "steady: over the last window of axial strain (each shear stage's own window and "
-       "tolerance, by default 0.05 and 5%), p' and q each change by at most the tolerance times "
-       "their mean along their least-squares line and scatter about it by at most as much (rms), "
-       "the test the shear stage stops on; liquefied: p' below the stage's liquefied_pressure "
-       "(1e-6 E) over the whole window"},
-      {"units", "p, q and principal stresses divided by E, compression positive"}};
-  report["csl_vs_loosest_jammed"] = {
-      {"mean_abs_dphi", number(a.csl_vs_loosest_jammed.mean_abs_dphi)},
-      {"max_abs_dphi", number(a.csl_vs_loosest_jammed.max_abs_dphi)},
-      {"compared", a.csl_vs_loosest_jammed.compared},
-      {"skipped_outside_curve", a.csl_vs_loosest_jammed.skipped},
-      {"line_measured_to_p", a.loosest_line_measured_to},
-      {"line",
-       "the loosest test's jammed branch, continued above line_measured_to_p by its Eq. 4 fit "
-       "(C = Z4, Z4 linear in phi from the last quarter of the branch)"},
-      {"loosest_test", a.loosest ? label_json(a.compressions[*a.loosest].label) : json()}};
-  report["friction_angle_deg"] = number(a.friction_angle.degrees);
-  report["friction_angle_error_deg"] = number(a.friction_angle.standard_error);
-  report["mohr_coulomb"] = envelope_json(a.mohr_coulomb);
-  report["lade_duncan"] = envelope_json(a.lade_duncan);
-  report["matsuoka_nakai"] = envelope_json(a.matsuoka_nakai);
-  report["best_envelope"] = a.best_envelope;
+  return states;
+}
+
+json csl_vs_loosest_jammed_json(const CampaignAnalysis& a) {
+  return {{"mean_abs_dphi", number(a.csl_vs_loosest_jammed.mean_abs_dphi)},
+          {"max_abs_dphi", number(a.csl_vs_loosest_jammed.max_abs_dphi)},
+          {"compared", a.csl_vs_loosest_jammed.compared},
+          {"skipped_outside_curve", a.csl_vs_loosest_jammed.skipped},
+          {"line_measured_to_p", a.loosest_line_measured_to},
+          {"line",
+           "the loosest test's jammed branch, continued above line_measured_to_p by its Eq. 4 "
+           "fit (C = Z4, Z4 linear in phi from the last quarter of the branch)"},
+          {"loosest_test", a.loosest ? label_json(a.compressions[*a.loosest].label) : json()}};
+}
+
+json varying_friction_json(const CampaignAnalysis& a) {
   json friction = json::array();
   for (const auto& f : a.friction) {
     friction.push_back({{"job", label_json(f.label)},
@@ -177,84 +171,84 @@ json report_json(const CampaignAnalysis& a) {
                         {"p", f.pressure},
                         {"phi", f.phi}});
   }
-  report["varying_friction"] = friction;
-  report["missing"] = a.missing;
-  return report;
+  return friction;
 }
 
-void write_report_files(const CampaignAnalysis& a, const std::filesystem::path& folder,
-                        const std::vector<std::string>& figures) {
-  std::filesystem::create_directories(folder / "tables");
-  write_text_file_atomically((folder / "report.json").string(),
-                             [&](std::ostream& out) { out << report_json(a).dump(2) << "\n"; });
-
-  std::ostringstream jamming;
-  jamming.precision(10);
-  jamming << "set,set_index,phi_0,strain_rate,phi_j_threshold,final_p,phi_j_z,phi_j_z_error,"
-             "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4\n";
+std::string jamming_table(const CampaignAnalysis& a) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "set,set_index,phi_0,strain_rate,phi_j_threshold,final_p,phi_j_z,phi_j_z_error,"
+         "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4\n";
   for (const auto& t : a.compressions) {
-    jamming << t.label.set << ',' << t.label.set_index << ',' << t.phi_0 << ',' << t.strain_rate
-            << ',' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << ',' << t.final_pressure
-            << ',' << t.fit_z.law.phi_j << ',' << t.fit_z.standard_error.phi_j << ','
-            << t.fit_z.law.p_0 << ',' << t.fit_z.law.gamma_p << ',' << t.fit_z.z_j << ','
-            << t.fit_z4.law.phi_j << ',' << t.fit_z4.standard_error.phi_j << ',' << t.fit_z4.law.p_0
-            << ',' << t.fit_z4.law.gamma_p << ',' << t.fit_z4.z_j << '\n';
+    out << t.label.set << ',' << t.label.set_index << ',' << t.phi_0 << ',' << t.strain_rate << ','
+        << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << ',' << t.final_pressure << ','
+        << t.fit_z.law.phi_j << ',' << t.fit_z.standard_error.phi_j << ',' << t.fit_z.law.p_0 << ','
+        << t.fit_z.law.gamma_p << ',' << t.fit_z.z_j << ',' << t.fit_z4.law.phi_j << ','
+        << t.fit_z4.standard_error.phi_j << ',' << t.fit_z4.law.p_0 << ',' << t.fit_z4.law.gamma_p
+        << ',' << t.fit_z4.z_j << '\n';
   }
-  std::ostringstream critical;
-  critical.precision(10);
-  critical << "set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3\n";
-  for (const auto& s : a.critical_states) {
-    critical << s.label.set << ',' << s.label.set_index << ',' << s.source_set << ',' << s.b << ','
-             << status_text(s.steady.status) << ',' << s.phi << ',' << s.pressure << ','
-             << s.deviatoric << ',' << s.principal[0] << ',' << s.principal[1] << ','
-             << s.principal[2] << '\n';
-  }
-  std::ostringstream specimens;
-  specimens.precision(10);
-  specimens << "set,set_index,specimen,phi,p,z4\n";
-  for (const auto& s : a.specimens) {
-    specimens << s.label.set << ',' << s.label.set_index << ',' << s.name << ',' << s.phi << ','
-              << s.pressure << ',' << s.z4 << '\n';
-  }
-  std::ostringstream friction;
-  friction.precision(10);
-  friction << "set,set_index,phi_0l,mu_0,p,phi\n";
-  for (const auto& f : a.friction) {
-    friction << f.label.set << ',' << f.label.set_index << ',' << f.phi_0l << ',' << f.mu_0 << ','
-             << f.pressure << ',' << f.phi << '\n';
-  }
+  return out.str();
+}
 
-  std::ostringstream md;
-  md.precision(10);
-  md << "# " << a.campaign_name << ": jamming, critical state and failure envelope\n\n";
-  md << "Store `" << a.store_path << "` (campaign hash " << a.campaign_hash << "): " << a.done
-     << " of " << a.jobs << " jobs done, " << a.failed << " failed, " << a.pending
-     << " not run. Specimens of " << a.smallest_specimen << " to " << a.largest_specimen
-     << " grains; loading rates";
-  for (const double r : a.loading_rates) {
-    md << " " << value(r) << "/s";
+std::string critical_states_table(const CampaignAnalysis& a) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3\n";
+  for (const auto& s : a.critical_states) {
+    out << s.label.set << ',' << s.label.set_index << ',' << s.source_set << ',' << s.b << ','
+        << status_text(s.steady.status) << ',' << s.phi << ',' << s.pressure << ',' << s.deviatoric
+        << ',' << s.principal[0] << ',' << s.principal[1] << ',' << s.principal[2] << '\n';
   }
-  md << ". The paper: about 14 000 grains at 1/s.\n\n";
-  md << "| quantity | paper | this campaign |\n|---|---|---|\n";
-  const CompressionTest* reference[2] = {reference_test(a, 0.5233), reference_test(a, 0.5762)};
-  const double paper_phi_0[2] = {0.5233, 0.5762}, paper_phi_j[2] = {0.5779, 0.5924};
-  for (int k = 0; k < 2; ++k) {
-    md << "| φ_j at φ_0 = " << paper_phi_0[k] << " (Eq. 4, C = Z⁴) | " << paper_phi_j[k] << " | ";
-    if (reference[k] && std::abs(reference[k]->phi_0 - paper_phi_0[k]) <= 0.01) {
-      md << with_error(reference[k]->fit_z4.law.phi_j, reference[k]->fit_z4.standard_error.phi_j)
-         << " (test at φ_0 = " << value(reference[k]->phi_0)
-         << "; C = Z: " << value(reference[k]->fit_z.law.phi_j) << ")";
+  return out.str();
+}
+
+std::string specimens_table(const CampaignAnalysis& a) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "set,set_index,role,specimen,phi,p,z4\n";
+  for (const auto& s : a.specimens) {
+    out << s.label.set << ',' << s.label.set_index << ',' << campaign::role_name(s.role) << ','
+        << s.name << ',' << s.phi << ',' << s.pressure << ',' << s.z4 << '\n';
+  }
+  return out.str();
+}
+
+std::string varying_friction_table(const CampaignAnalysis& a) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "set,set_index,phi_0l,mu_0,p,phi\n";
+  for (const auto& f : a.friction) {
+    out << f.label.set << ',' << f.label.set_index << ',' << f.phi_0l << ',' << f.mu_0 << ','
+        << f.pressure << ',' << f.phi << '\n';
+  }
+  return out.str();
+}
+
+// The rows of report.md's table about jamming: φ_j of the paper's two tests, φ_jm, the densest.
+void jamming_rows(const CampaignAnalysis& a, std::ostream& md) {
+  for (const auto& paper_test : paper::reference_compressions) {
+    const CompressionTest* t = reference_test(a, paper_test.phi_0);
+    md << "| φ_j at φ_0 = " << paper_test.phi_0 << " (Eq. 4, C = Z⁴) | " << paper_test.phi_j
+       << " | ";
+    if (t && std::abs(t->phi_0 - paper_test.phi_0) <= 0.01) {
+      md << with_error(t->fit_z4.law.phi_j, t->fit_z4.standard_error.phi_j)
+         << " (test at φ_0 = " << value(t->phi_0) << "; C = Z: " << value(t->fit_z.law.phi_j)
+         << ")";
     } else {
       md << "no test within 0.01 of this φ_0";
     }
     md << " |\n";
   }
-  md << "| φ_jm, minimal jamming density | 0.575 | "
+  md << "| φ_jm, minimal jamming density | " << paper::minimal_jamming_density << " | "
      << with_error(a.phi_jm.phi_jm, a.phi_jm.standard_error) << " (" << a.phi_jm.plateau_tests
      << " tests on the plateau φ_0 ≤ " << value(a.phi_jm.knee) << ") |\n";
-  md << "| densest jamming density | 0.63 | "
+  md << "| densest jamming density | " << paper::densest_jamming_density << " | "
      << (a.densest ? value(a.compressions[*a.densest].fit_z4.law.phi_j) : std::string("—"))
      << " |\n";
+}
+
+// The rows of report.md's table about the critical states and the failure envelope.
+void critical_state_rows(const CampaignAnalysis& a, std::ostream& md) {
   std::size_t steady = 0, liquefied = 0;
   for (const auto& s : a.critical_states) {
     steady += s.steady.status == SteadyStateStatus::steady;
@@ -271,46 +265,109 @@ void write_report_files(const CampaignAnalysis& a, const std::filesystem::path& 
      << value(a.csl_vs_loosest_jammed.mean_abs_dphi, 3) << ", "
      << value(a.csl_vs_loosest_jammed.max_abs_dphi, 3) << " (" << a.csl_vs_loosest_jammed.compared
      << " states) |\n";
-  md << "| friction angle (Mohr–Coulomb) | about 21° (sin φ = 0.358) | "
+  md << "| friction angle (Mohr–Coulomb) | about " << paper::friction_angle_deg
+     << "° (sin φ = " << paper::sin_friction_angle << ") | "
      << with_error(a.friction_angle.degrees, a.friction_angle.standard_error, 3) << "° |\n";
   const double sin_phi = std::sin(a.friction_angle.degrees * M_PI / 180.0);
-  md << "| M = q/p at b = 0, b = 1 | 0.814, 0.640 | " << value(6 * sin_phi / (3 - sin_phi), 3)
-     << ", " << value(6 * sin_phi / (3 + sin_phi), 3) << " |\n";
+  md << "| M = q/p at b = 0, b = 1 | " << std::fixed << std::setprecision(3)
+     << paper::stress_ratio_b0 << ", " << paper::stress_ratio_b1 << std::defaultfloat
+     << std::setprecision(10) << " | " << value(6 * sin_phi / (3 - sin_phi), 3) << ", "
+     << value(6 * sin_phi / (3 + sin_phi), 3) << " |\n";
   md << "| best envelope (least rms radial residual) | Coulomb-type | "
      << (a.best_envelope.empty() ? "—" : a.best_envelope) << " (MC "
      << value(a.mohr_coulomb.rms_radial_residual, 3) << ", LD "
      << value(a.lade_duncan.rms_radial_residual, 3) << ", MN "
      << value(a.matsuoka_nakai.rms_radial_residual, 3) << ") |\n\n";
-  if (!a.missing.empty()) {
-    md << "## Missing\n\n";
-    for (const auto& m : a.missing) {
-      md << "- " << m << "\n";
-    }
-    md << "\n";
+}
+
+// A section listing items, when there are any.
+void list_section(const std::string& title, const std::vector<std::string>& items,
+                  std::ostream& md) {
+  if (items.empty()) {
+    return;
   }
-  if (!a.failures.empty()) {
-    md << "## Failed jobs\n\n";
-    for (const auto& f : a.failures) {
-      md << "- " << f << "\n";
-    }
-    md << "\n";
+  md << "## " << title << "\n\n";
+  for (const auto& item : items) {
+    md << "- " << item << "\n";
   }
+  md << "\n";
+}
+
+std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::string>& figures) {
+  std::ostringstream md;
+  md.precision(10);
+  md << "# " << a.campaign_name << ": jamming, critical state and failure envelope\n\n";
+  md << "Store `" << a.store_path << "` (campaign hash " << a.campaign_hash << "): " << a.done
+     << " of " << a.jobs << " jobs done, " << a.failed << " failed, " << a.pending
+     << " not run. Specimens of " << a.smallest_specimen << " to " << a.largest_specimen
+     << " grains; loading rates";
+  for (const double r : a.loading_rates) {
+    md << " " << value(r) << "/s";
+  }
+  md << ". The paper: about 14 000 grains at 1/s.\n\n";
+  md << "| quantity | paper | this campaign |\n|---|---|---|\n";
+  jamming_rows(a, md);
+  critical_state_rows(a, md);
+  list_section("Missing", a.missing, md);
+  list_section("Failed jobs", a.failures, md);
   md << "## Figures\n\n";
   for (const auto& f : figures) {
     md << "![" << f << "](" << f << ")\n\n";
   }
   md << "Tables: `tables/jamming.csv`, `tables/critical_states.csv`, `tables/specimens.csv`, "
         "`tables/varying_friction.csv`; every number with its definition in `report.json`.\n";
-  write_text_file_atomically((folder / "tables" / "jamming.csv").string(),
-                             [&](std::ostream& out) { out << jamming.str(); });
-  write_text_file_atomically((folder / "tables" / "critical_states.csv").string(),
-                             [&](std::ostream& out) { out << critical.str(); });
-  write_text_file_atomically((folder / "tables" / "specimens.csv").string(),
-                             [&](std::ostream& out) { out << specimens.str(); });
-  write_text_file_atomically((folder / "tables" / "varying_friction.csv").string(),
-                             [&](std::ostream& out) { out << friction.str(); });
-  write_text_file_atomically((folder / "report.md").string(),
-                             [&](std::ostream& out) { out << md.str(); });
+  return md.str();
+}
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  write_text_file_atomically(path.string(), [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace
+
+json report_json(const CampaignAnalysis& a) {
+  json report;
+  report["campaign"] = campaign_json(a);
+  report["phi_jm"] = number(a.phi_jm.phi_jm);
+  report["phi_jm_detail"] = phi_jm_detail_json(a);
+  report["jamming"] = jamming_json(a);
+  report["jamming_detail"] = {
+      {"law", "p' = (phi C / phi_j) p_0 ln(phi/phi_j) [1 - gamma_p ln(phi/phi_j)] (Eq. 4)"},
+      {"window",
+       "p' in [1e-6, 0.02] on the jammed branch (the rows with a load-bearing network, "
+       "Z4 > 0, for both C variants), residuals relative to p'"},
+      {"threshold", jamming_threshold_pressure}};
+  report["critical_state_line"] = critical_state_line_json(a.critical_state_line);
+  report["critical_states"] = critical_states_json(a);
+  report["critical_states_detail"] = {
+      {"test",
+       "steady: over the last window of axial strain (each shear stage's own window and "
+       "tolerance, by default 0.05 and 5%), p' and q each change by at most the tolerance times "
+       "their mean along their least-squares line and scatter about it by at most as much (rms), "
+       "the test the shear stage stops on; liquefied: p' below the stage's liquefied_pressure "
+       "(1e-6 E) over the whole window"},
+      {"units", "p, q and principal stresses divided by E, compression positive"}};
+  report["csl_vs_loosest_jammed"] = csl_vs_loosest_jammed_json(a);
+  report["friction_angle_deg"] = number(a.friction_angle.degrees);
+  report["friction_angle_error_deg"] = number(a.friction_angle.standard_error);
+  report["mohr_coulomb"] = envelope_json(a.mohr_coulomb);
+  report["lade_duncan"] = envelope_json(a.lade_duncan);
+  report["matsuoka_nakai"] = envelope_json(a.matsuoka_nakai);
+  report["best_envelope"] = a.best_envelope;
+  report["varying_friction"] = varying_friction_json(a);
+  report["missing"] = a.missing;
+  return report;
+}
+
+void write_report_files(const CampaignAnalysis& a, const std::filesystem::path& folder,
+                        const std::vector<std::string>& figures) {
+  std::filesystem::create_directories(folder / "tables");
+  write_text(folder / "report.json", report_json(a).dump(2) + "\n");
+  write_text(folder / "tables" / "jamming.csv", jamming_table(a));
+  write_text(folder / "tables" / "critical_states.csv", critical_states_table(a));
+  write_text(folder / "tables" / "specimens.csv", specimens_table(a));
+  write_text(folder / "tables" / "varying_friction.csv", varying_friction_table(a));
+  write_text(folder / "report.md", report_markdown(a, figures));
 }
 
 }  // namespace jam::analysis

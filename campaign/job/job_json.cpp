@@ -1,11 +1,10 @@
 #include "job/job_json.hpp"
 
+#include "job/json_fields.hpp"
 #include "job/json_file.hpp"
 
 #include <cmath>
-#include <functional>
 #include <map>
-#include <set>
 
 namespace jam::campaign {
 
@@ -13,112 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-// Walks one JSON object, remembering its path and which keys were read, so that every error can
-// name the field and unknown keys are caught.
-class Fields {
- public:
-  Fields(const json& object, std::string path, const std::string& source)
-      : object_(object), path_(std::move(path)), source_(source) {
-    if (!object_.is_object()) {
-      fail(path_, "an object");
-    }
-  }
-
-  [[noreturn]] void fail(const std::string& at, const std::string& expected) const {
-    throw JobSpecError(source_ + ": " + (at.empty() ? "(top level)" : at) + ": expected " +
-                       expected);
-  }
-
-  bool has(const std::string& key) const { return object_.contains(key); }
-
-  double number(const std::string& key, double fallback, const std::function<bool(double)>& valid,
-                const std::string& expected) {
-    const json* v = take(key);
-    if (!v) {
-      return fallback;
-    }
-    if (!v->is_number()) {
-      fail(at(key), expected);
-    }
-    const double x = v->get<double>();
-    if (!std::isfinite(x) || !valid(x)) {
-      fail(at(key), expected);
-    }
-    return x;
-  }
-
-  std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lowest,
-                       const std::string& expected) {
-    const json* v = take(key);
-    if (!v) {
-      return fallback;
-    }
-    if (!v->is_number_integer() || v->get<std::int64_t>() < lowest) {
-      fail(at(key), expected);
-    }
-    return v->get<std::int64_t>();
-  }
-
-  bool boolean(const std::string& key, bool fallback) {
-    const json* v = take(key);
-    if (!v) {
-      return fallback;
-    }
-    if (!v->is_boolean()) {
-      fail(at(key), "true or false");
-    }
-    return v->get<bool>();
-  }
-
-  std::string text(const std::string& key, const std::string& fallback) {
-    const json* v = take(key);
-    if (!v) {
-      return fallback;
-    }
-    if (!v->is_string() || v->get<std::string>().empty()) {
-      fail(at(key), "a non-empty string");
-    }
-    return v->get<std::string>();
-  }
-
-  const json& required(const std::string& key, const std::string& expected) {
-    const json* v = take(key);
-    if (!v) {
-      fail(at(key), expected + " (missing)");
-    }
-    return *v;
-  }
-
-  Fields object(const std::string& key) {
-    static const json empty = json::object();
-    const json* v = take(key);
-    return Fields(v ? *v : empty, at(key), source_);
-  }
-
-  /// Throws for the first key that was never read.
-  void finish() const {
-    for (const auto& [key, value] : object_.items()) {
-      if (!read_.contains(key)) {
-        fail(at(key), "no such field here (unknown key)");
-      }
-    }
-  }
-
-  std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  const std::string& source() const { return source_; }
-
- private:
-  const json* take(const std::string& key) {
-    read_.insert(key);
-    const auto it = object_.find(key);
-    return it == object_.end() ? nullptr : &*it;
-  }
-
-  const json& object_;
-  std::string path_;
-  const std::string& source_;
-  std::set<std::string> read_;
-};
+using Fields = JsonFields;
 
 const auto positive = [](double x) { return x > 0.0; };
 const auto non_negative = [](double x) { return x >= 0.0; };
@@ -126,16 +20,10 @@ const auto unit_damping = [](double x) { return x >= 0.0 && x < 1.0; };
 
 core::Material parse_material(Fields f) {
   core::Material m;
-  m.diameter = f.number("diameter", m.diameter, positive, "a positive diameter [m]");
-  m.density = f.number("density", m.density, positive, "a positive density [kg/m^3]");
-  m.young_modulus = f.number("young_modulus", m.young_modulus, positive, "a positive modulus [Pa]");
-  m.stiffness_ratio =
-      f.number("stiffness_ratio", m.stiffness_ratio, positive, "kappa = k_n/k_t > 0");
-  m.normal_damping =
-      f.number("normal_damping", m.normal_damping, unit_damping, "a damping ratio in [0, 1)");
-  m.tangential_damping = f.number("tangential_damping", m.tangential_damping, unit_damping,
-                                  "a damping ratio in [0, 1)");
-  m.friction = f.number("friction", m.friction, non_negative, "a friction coefficient >= 0");
+  core::Material::visit_ranges(
+      m, [&](const char* name, double& field, const auto& valid, const char* expected) {
+        field = f.number(name, field, valid, expected);
+      });
   m.no_tension = f.boolean("no_tension", m.no_tension);
   f.finish();
   return m;
@@ -175,112 +63,129 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
   return r;
 }
 
+core::InsertStage parse_insert(Fields f) {
+  core::InsertStage s;
+  s.solid_fraction = f.number(
+      "solid_fraction", s.solid_fraction, [](double x) { return x > 0.0 && x < 0.74; },
+      "a solid fraction phi_0 in (0, 0.74)");
+  s.side = f.number("side", s.side, positive, "a positive cube side [m]");
+  s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, "a non-negative integer"));
+  f.finish();
+  return s;
+}
+
+core::SetFrictionStage parse_set_friction(Fields f) {
+  core::SetFrictionStage s;
+  s.friction = f.number("friction", s.friction, non_negative, "a friction coefficient >= 0");
+  f.finish();
+  return s;
+}
+
+core::IsotropicStage parse_isotropic(Fields f) {
+  core::IsotropicStage s;
+  s.strain_rate = f.number(
+      "strain_rate", s.strain_rate, [](double x) { return x != 0.0; },
+      "a non-zero true strain rate per axis [1/s], > 0 compresses");
+  s.target_solid_fraction = f.number(
+      "target_solid_fraction", 0.0, [](double x) { return x > 0.0 && x < 0.74; },
+      "a solid fraction in (0, 0.74)");
+  s.target_pressure = f.number("target_pressure", 0.0, positive, "a positive p/E");
+  s.target_strain = f.number("target_strain", 0.0, positive, "a positive volumetric strain");
+  if (s.target_solid_fraction == 0.0 && s.target_pressure == 0.0 && s.target_strain == 0.0) {
+    f.fail(f.path(), "at least one of target_solid_fraction, target_pressure, target_strain");
+  }
+  s.minimum_solid_fraction = f.number(
+      "minimum_solid_fraction", s.minimum_solid_fraction,
+      [](double x) { return x > 0.0 && x < 0.74; }, "a solid fraction in (0, 0.74)");
+  s.maximum_solid_fraction = f.number(
+      "maximum_solid_fraction", s.maximum_solid_fraction,
+      [&](double x) { return x > s.minimum_solid_fraction && x < 0.74; },
+      "a solid fraction in (minimum_solid_fraction, 0.74)");
+  if (s.minimum_solid_fraction >= s.maximum_solid_fraction) {
+    f.fail(f.at("minimum_solid_fraction"), "a solid fraction below maximum_solid_fraction (" +
+                                               std::to_string(s.maximum_solid_fraction) + ")");
+  }
+  s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+  s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
+  if (f.has("relax_after")) {
+    s.relax_after = true;
+    s.relax = parse_relax(f.object("relax_after"), false);
+  }
+  f.finish();
+  return s;
+}
+
+core::ShearStage parse_shear(Fields f) {
+  core::ShearStage s;
+  s.b = f.number(
+      "b", s.b, [](double x) { return x >= 0.0 && x <= 1.0; },
+      "an intermediate principal strain-rate ratio b in [0, 1]");
+  s.axial_rate = f.number("axial_rate", s.axial_rate, positive, "a positive rate [1/s]");
+  s.minimum_axial_strain =
+      f.number("minimum_axial_strain", s.minimum_axial_strain, non_negative, "a strain >= 0");
+  s.maximum_axial_strain = f.number(
+      "maximum_axial_strain", s.maximum_axial_strain,
+      [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
+      "a strain > 0, not below minimum_axial_strain");
+  if (s.minimum_axial_strain > s.maximum_axial_strain) {
+    f.fail(f.at("minimum_axial_strain"), "a strain not above maximum_axial_strain (" +
+                                             std::to_string(s.maximum_axial_strain) + ")");
+  }
+  s.window = f.number("window", s.window, positive, "a positive strain window");
+  s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
+  s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
+                                  "a positive p/E below which the specimen counts as liquefied");
+  s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
+  f.finish();
+  return s;
+}
+
+core::SaveStage parse_save(Fields f) {
+  core::SaveStage s;
+  s.name = f.text("name", s.name);
+  // The name becomes a file name (jamjob's NAME.jamstate) and an HDF5 group name.
+  if (s.name.find_first_of(std::string("/\0", 2)) != std::string::npos || s.name == "." ||
+      s.name == "..") {
+    f.fail(f.at("name"), "a plain name: no '/', no NUL byte, not '.' or '..'");
+  }
+  f.finish();
+  return s;
+}
+
 core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source) {
   Fields outer(entry, path, source);
+  static const std::string kinds = "insert, relax, set_friction, isotropic, shear or save";
   if (entry.size() != 1) {
-    outer.fail(path,
-               "an object with exactly one key naming the stage (insert, relax, "
-               "set_friction, isotropic, shear, save)");
+    outer.fail(path, "an object with exactly one key naming the stage (" + kinds + ")");
   }
   const std::string kind = entry.begin().key();
   Fields f = outer.object(kind);
   if (kind == "insert") {
-    core::InsertStage s;
-    s.solid_fraction = f.number(
-        "solid_fraction", s.solid_fraction, [](double x) { return x > 0.0 && x < 0.74; },
-        "a solid fraction phi_0 in (0, 0.74)");
-    s.side = f.number("side", s.side, positive, "a positive cube side [m]");
-    s.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, "a non-negative integer"));
-    f.finish();
-    return s;
+    return parse_insert(std::move(f));
   }
   if (kind == "relax") {
     return parse_relax(std::move(f), true);
   }
   if (kind == "set_friction") {
-    core::SetFrictionStage s;
-    s.friction = f.number("friction", s.friction, non_negative, "a friction coefficient >= 0");
-    f.finish();
-    return s;
+    return parse_set_friction(std::move(f));
   }
   if (kind == "isotropic") {
-    core::IsotropicStage s;
-    s.strain_rate = f.number(
-        "strain_rate", s.strain_rate, [](double x) { return x != 0.0; },
-        "a non-zero true strain rate per axis [1/s], > 0 compresses");
-    s.target_solid_fraction = f.number(
-        "target_solid_fraction", 0.0, [](double x) { return x > 0.0 && x < 0.74; },
-        "a solid fraction in (0, 0.74)");
-    s.target_pressure = f.number("target_pressure", 0.0, positive, "a positive p/E");
-    s.target_strain = f.number("target_strain", 0.0, positive, "a positive volumetric strain");
-    if (s.target_solid_fraction == 0.0 && s.target_pressure == 0.0 && s.target_strain == 0.0) {
-      f.fail(path + "." + kind,
-             "at least one of target_solid_fraction, target_pressure, target_strain");
-    }
-    s.minimum_solid_fraction = f.number(
-        "minimum_solid_fraction", s.minimum_solid_fraction,
-        [](double x) { return x > 0.0 && x < 0.74; }, "a solid fraction in (0, 0.74)");
-    s.maximum_solid_fraction = f.number(
-        "maximum_solid_fraction", s.maximum_solid_fraction,
-        [&](double x) { return x > s.minimum_solid_fraction && x < 0.74; },
-        "a solid fraction in (minimum_solid_fraction, 0.74)");
-    if (s.minimum_solid_fraction >= s.maximum_solid_fraction) {
-      f.fail(f.at("minimum_solid_fraction"), "a solid fraction below maximum_solid_fraction (" +
-                                                 std::to_string(s.maximum_solid_fraction) + ")");
-    }
-    s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
-    s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
-    if (f.has("relax_after")) {
-      s.relax_after = true;
-      s.relax = parse_relax(f.object("relax_after"), false);
-    }
-    f.finish();
-    return s;
+    return parse_isotropic(std::move(f));
   }
   if (kind == "shear") {
-    core::ShearStage s;
-    s.b = f.number(
-        "b", s.b, [](double x) { return x >= 0.0 && x <= 1.0; },
-        "an intermediate principal strain-rate ratio b in [0, 1]");
-    s.axial_rate = f.number("axial_rate", s.axial_rate, positive, "a positive rate [1/s]");
-    s.minimum_axial_strain =
-        f.number("minimum_axial_strain", s.minimum_axial_strain, non_negative, "a strain >= 0");
-    s.maximum_axial_strain = f.number(
-        "maximum_axial_strain", s.maximum_axial_strain,
-        [&](double x) { return x > 0.0 && x >= s.minimum_axial_strain; },
-        "a strain > 0, not below minimum_axial_strain");
-    if (s.minimum_axial_strain > s.maximum_axial_strain) {
-      f.fail(f.at("minimum_axial_strain"), "a strain not above maximum_axial_strain (" +
-                                               std::to_string(s.maximum_axial_strain) + ")");
-    }
-    s.window = f.number("window", s.window, positive, "a positive strain window");
-    s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
-    s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
-                                    "a positive p/E below which the specimen counts as liquefied");
-    s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
-    f.finish();
-    return s;
+    return parse_shear(std::move(f));
   }
   if (kind == "save") {
-    core::SaveStage s;
-    s.name = f.text("name", s.name);
-    // The name becomes a file name (jamjob's NAME.jamstate) and an HDF5 group name.
-    if (s.name.find_first_of(std::string("/\0", 2)) != std::string::npos || s.name == "." ||
-        s.name == "..") {
-      f.fail(f.at("name"), "a plain name: no '/', no NUL byte, not '.' or '..'");
-    }
-    f.finish();
-    return s;
+    return parse_save(std::move(f));
   }
-  outer.fail(path + "." + kind,
-             "a stage named insert, relax, set_friction, isotropic, shear or save");
+  const std::optional<std::string> near =
+      nearest_key(kind, {"insert", "relax", "set_friction", "isotropic", "shear", "save"});
+  outer.fail(outer.at(kind), "a stage named " + kinds +
+                                 (near ? " (did you mean \"" + *near + "\"?)" : std::string()));
 }
 
-}  // namespace
-
-core::Job parse_job(const json& description, const std::string& source) {
-  Fields top(description, "", source);
-  core::Job job;
+// The job's settings beside its stages: material, time_step, neighbor, recording.
+void parse_settings(Fields& top, core::Job& job) {
   job.material = parse_material(top.object("material"));
 
   Fields step = top.object("time_step");
@@ -305,15 +210,18 @@ core::Job parse_job(const json& description, const std::string& source) {
   job.recording.max_rows =
       recording.integer("max_rows", job.recording.max_rows, 1, "an integer >= 1 [rows per job]");
   recording.finish();
+}
 
+// The stages, with save names unique within the job.
+void parse_stages(Fields& top, core::Job& job) {
   const json& stages = top.required("stages", "a non-empty array of stages");
   if (!stages.is_array() || stages.empty()) {
-    top.fail("stages", "a non-empty array of stages");
+    top.fail(top.at("stages"), "a non-empty array of stages");
   }
   std::map<std::string, std::size_t> saved;  // save name -> its stage
   for (std::size_t k = 0; k < stages.size(); ++k) {
-    const std::string at = "stages[" + std::to_string(k) + "]";
-    job.stages.push_back(parse_stage(stages[k], at, source));
+    const std::string at = top.at("stages[" + std::to_string(k) + "]");
+    job.stages.push_back(parse_stage(stages[k], at, top.source()));
     if (const auto* save = std::get_if<core::SaveStage>(&job.stages.back())) {
       const auto [first, fresh] = saved.emplace(save->name, k);
       if (!fresh) {
@@ -323,8 +231,24 @@ core::Job parse_job(const json& description, const std::string& source) {
       }
     }
   }
+}
+
+}  // namespace
+
+core::Job parse_job(const json& description, const std::string& source) {
+  Fields top(description, "", source);
+  core::Job job;
+  parse_settings(top, job);
+  parse_stages(top, job);
   top.finish();
   return job;
+}
+
+void check_job_settings(const json& settings, const std::string& path, const std::string& source) {
+  Fields top(settings, path, source);
+  core::Job job;
+  parse_settings(top, job);
+  top.finish();
 }
 
 json read_job_description(const std::string& path) {

@@ -6,20 +6,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "job/json_fields.hpp"
 #include "protocol/job.hpp"
 
 namespace jam::campaign {
 
-/// A job description that cannot run; the message names the source, the JSON path and what was
-/// expected, e.g. "job.json: stages[2].isotropic.strain_rate: expected a non-zero number [1/s]".
-class JobSpecError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+/// A job description that cannot run (see SpecError).
+using JobSpecError = SpecError;
 
 /// The job described by a JSON object; source names it in errors. Unknown keys, wrong types and
 /// out-of-range values throw JobSpecError.
 core::Job parse_job(const nlohmann::json& description, const std::string& source);
+
+/// Checks a job's settings without stages (material, time_step, neighbor, recording: a
+/// campaign's defaults) as the object at path of source; throws JobSpecError at their own path.
+void check_job_settings(const nlohmann::json& settings, const std::string& path,
+                        const std::string& source);
 
 /// Reads a job file's JSON; a file that cannot be read or is not JSON is a JobSpecError.
 nlohmann::json read_job_description(const std::string& path);

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "job/job_json.hpp"
+#include "job/json_fields.hpp"
 #include "job/json_file.hpp"
 #include "plan/content_hash.hpp"
 #include "plan/cost_estimate.hpp"
@@ -30,68 +31,6 @@ constexpr std::int64_t max_jobs_per_set = 1'000'000;
 
 const std::set<std::string> job_fields = {"material", "time_step", "neighbor", "recording"};
 
-class Checker {
- public:
-  explicit Checker(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void fail(const std::string& path, const std::string& expected) const {
-    throw CampaignSpecError(source_ + ": " + (path.empty() ? "(top level)" : path) + ": expected " +
-                            expected);
-  }
-
-  void only_keys(const json& object, const std::string& path,
-                 const std::set<std::string>& allowed) const {
-    if (!object.is_object()) {
-      fail(path, "an object");
-    }
-    for (const auto& [key, value] : object.items()) {
-      if (!allowed.contains(key)) {
-        fail(join(path, key), "no such field here (unknown key)");
-      }
-    }
-  }
-
-  std::string name(const json& object, const std::string& key, const std::string& path) const {
-    static const std::regex valid("[A-Za-z0-9_][A-Za-z0-9_.-]{0,47}");
-    const auto it = object.find(key);
-    if (it == object.end() || !it->is_string() ||
-        !std::regex_match(it->get<std::string>(), valid)) {
-      fail(join(path, key),
-           "a name of 1 to 48 letters, digits, '_', '.' or '-', not starting with '.' or '-'");
-    }
-    return it->get<std::string>();
-  }
-
-  std::string text(const json& object, const std::string& key, const std::string& path) const {
-    const auto it = object.find(key);
-    if (it == object.end()) {
-      return "";
-    }
-    if (!it->is_string()) {
-      fail(join(path, key), "a string");
-    }
-    return it->get<std::string>();
-  }
-
-  std::int64_t count(const json& object, const std::string& key, const std::string& path) const {
-    const json& v = object.at(key);
-    if (!v.is_number_integer() || v.get<std::int64_t>() < 1 ||
-        v.get<std::int64_t>() > max_jobs_per_set) {
-      fail(join(path, key), "an integer from 1 to " + std::to_string(max_jobs_per_set));
-    }
-    return v.get<std::int64_t>();
-  }
-
-  static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  std::string source_;
-};
-
 // How one parameter takes its value for job k of a set of n jobs.
 struct Parameter {
   std::string name;
@@ -99,7 +38,7 @@ struct Parameter {
   json value;        // fixed value, list, or [low, high]
 };
 
-Parameter parse_parameter(const Checker& check, const std::string& name, const json& spec,
+Parameter parse_parameter(const JsonFields& check, const std::string& name, const json& spec,
                           const std::string& path) {
   static const std::regex valid("[A-Za-z_][A-Za-z0-9_]{0,47}");
   if (!std::regex_match(name, valid) || name == "index" || name == "seed") {
@@ -115,7 +54,7 @@ Parameter parse_parameter(const Checker& check, const std::string& name, const j
   }
   const std::string kind = spec.begin().key();
   const json& value = spec.begin().value();
-  const std::string at = Checker::join(path, kind);
+  const std::string at = JsonFields::join(path, kind);
   if (kind == "list") {
     if (!value.is_array() || value.empty()) {
       check.fail(at, "a non-empty array of values");
@@ -135,7 +74,10 @@ Parameter parse_parameter(const Checker& check, const std::string& name, const j
     }
     return {name, kind, value};
   }
-  check.fail(Checker::join(path, kind), "one of list, linear, log, uniform, log_uniform");
+  const std::optional<std::string> near =
+      nearest_key(kind, {"list", "linear", "log", "uniform", "log_uniform"});
+  check.fail(at, "one of list, linear, log, uniform, log_uniform" +
+                     (near ? " (did you mean \"" + *near + "\"?)" : std::string()));
 }
 
 json parameter_value(const Parameter& p, std::uint64_t seed, const std::string& set, std::size_t k,
@@ -158,8 +100,8 @@ json parameter_value(const Parameter& p, std::uint64_t seed, const std::string& 
 }
 
 // Replaces every string "$name" by the parameter's value; records the names used.
-json substitute(const Checker& check, const json& node, const json& values, const std::string& path,
-                std::set<std::string>& used) {
+json substitute(const JsonFields& check, const json& node, const json& values,
+                const std::string& path, std::set<std::string>& used) {
   if (node.is_string()) {
     const std::string s = node.get<std::string>();
     if (!s.empty() && s.front() == '$') {
@@ -183,11 +125,23 @@ json substitute(const Checker& check, const json& node, const json& values, cons
   if (node.is_object()) {
     json out = json::object();
     for (const auto& [key, value] : node.items()) {
-      out[key] = substitute(check, value, values, Checker::join(path, key), used);
+      out[key] = substitute(check, value, values, JsonFields::join(path, key), used);
     }
     return out;
   }
   return node;
+}
+
+// True when some string in node is a "$name" placeholder.
+bool has_placeholder(const json& node) {
+  if (node.is_string()) {
+    const auto& s = node.get_ref<const std::string&>();
+    return !s.empty() && s.front() == '$';
+  }
+  if (!node.is_structured()) {
+    return false;
+  }
+  return std::any_of(node.begin(), node.end(), [](const json& n) { return has_placeholder(n); });
 }
 
 struct SetSpec {
@@ -199,52 +153,61 @@ struct SetSpec {
   std::string from_set, from_specimen;
   std::optional<std::int64_t> from_count;
   std::string from_path;
+  std::optional<JobRole> role;  ///< as stated
 };
 
-SetSpec parse_set(const Checker& check, const json& entry, const std::string& path) {
-  check.only_keys(entry, path,
-                  {"name", "description", "count", "parameters", "from", "stages", "material",
-                   "time_step", "neighbor", "recording"});
+void parse_from(JsonFields& f, SetSpec& s) {
+  JsonFields from = f.object("from");
+  s.from_path = from.path();
+  s.from_set = from.name("set");
+  s.from_specimen = from.name("specimen");
+  if (from.has("count")) {
+    s.from_count = from.required_integer("count", 1, max_jobs_per_set);
+  }
+  from.finish();
+  if (s.count) {
+    f.fail(f.at("count"),
+           "no count beside \"from\" (the set has from.count jobs, or one per specimen)");
+  }
+}
+
+SetSpec parse_set(const json& entry, const std::string& path, const std::string& source) {
+  JsonFields f(entry, path, source);
   SetSpec s;
   s.path = path;
-  s.name = check.name(entry, "name", path);
-  s.description = check.text(entry, "description", path);
+  s.name = f.name("name");
+  s.description = f.free_text("description");
+  if (f.has("role")) {
+    s.role = role_named(f.free_text("role"));
+    if (!s.role) {
+      f.fail(f.at("role"), "one of " + role_names());
+    }
+  }
   for (const auto& key : job_fields) {
-    if (entry.contains(key)) {
-      s.overrides[key] = entry.at(key);
+    if (const json* value = f.optional(key)) {
+      s.overrides[key] = *value;
     }
   }
-  if (!entry.contains("stages") || !entry.at("stages").is_array() || entry.at("stages").empty()) {
-    check.fail(Checker::join(path, "stages"), "a non-empty array of stages");
+  const json* stages = f.optional("stages");
+  if (!stages || !stages->is_array() || stages->empty()) {
+    f.fail(f.at("stages"), "a non-empty array of stages");
   }
-  s.stages = entry.at("stages");
-  if (entry.contains("count")) {
-    s.count = check.count(entry, "count", path);
+  s.stages = *stages;
+  if (f.has("count")) {
+    s.count = f.required_integer("count", 1, max_jobs_per_set);
   }
-  if (entry.contains("parameters")) {
-    const json& parameters = entry.at("parameters");
-    if (!parameters.is_object()) {
-      check.fail(Checker::join(path, "parameters"), "an object of named parameters");
+  if (const json* parameters = f.optional("parameters")) {
+    if (!parameters->is_object()) {
+      f.fail(f.at("parameters"), "an object of named parameters");
     }
-    for (const auto& [name, spec] : parameters.items()) {
-      s.parameters.push_back(
-          parse_parameter(check, name, spec, Checker::join(path, "parameters." + name)));
-    }
-  }
-  if (entry.contains("from")) {
-    s.from_path = Checker::join(path, "from");
-    const json& from = entry.at("from");
-    check.only_keys(from, s.from_path, {"set", "specimen", "count"});
-    s.from_set = check.name(from, "set", s.from_path);
-    s.from_specimen = check.name(from, "specimen", s.from_path);
-    if (from.contains("count")) {
-      s.from_count = check.count(from, "count", s.from_path);
-    }
-    if (s.count) {
-      check.fail(Checker::join(path, "count"),
-                 "no count beside \"from\" (the set has from.count jobs, or one per specimen)");
+    for (const auto& [name, spec] : parameters->items()) {
+      s.parameters.push_back(parse_parameter(f, name, spec, f.at("parameters." + name)));
     }
   }
+  if (f.has("from")) {
+    parse_from(f, s);
+  }
+  f.finish();
   return s;
 }
 
@@ -274,46 +237,49 @@ double physical_memory_bytes() {
   return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
-}  // namespace
-
-CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory) {
-  const Checker check(source);
-  check.only_keys(campaign, "", {"name", "description", "seed", "defaults", "sets"});
-  CampaignPlan plan;
-  plan.source_file = source;
-  plan.canonical = campaign.dump();
-  plan.hash = content_hash(plan.canonical);
-  plan.name = check.name(campaign, "name", "");
-  plan.description = check.text(campaign, "description", "");
-  if (campaign.contains("seed")) {
-    const json& seed = campaign.at("seed");
-    if (!seed.is_number_integer() || seed.get<std::int64_t>() < 0) {
-      check.fail("seed", "a non-negative integer");
-    }
-    plan.seed = seed.get<std::uint64_t>();
-  }
+// The campaign file parsed: the defaults (checked at their own path) and the sets.
+struct CampaignSpec {
   json defaults = json::object();
-  if (campaign.contains("defaults")) {
-    defaults = campaign.at("defaults");
-    std::set<std::string> allowed(job_fields.begin(), job_fields.end());
-    check.only_keys(defaults, "defaults", allowed);
-  }
-  if (!campaign.contains("sets") || !campaign.at("sets").is_array() ||
-      campaign.at("sets").empty()) {
-    check.fail("sets", "a non-empty array of job sets");
-  }
-
   std::vector<SetSpec> sets;
   std::map<std::string, std::size_t> set_by_name;
-  for (std::size_t k = 0; k < campaign.at("sets").size(); ++k) {
-    sets.push_back(parse_set(check, campaign.at("sets")[k], "sets[" + std::to_string(k) + "]"));
-    if (!set_by_name.emplace(sets.back().name, k).second) {
-      check.fail(Checker::join(sets.back().path, "name"),
-                 "a unique set name (\"" + sets.back().name + "\" is used twice)");
+};
+
+CampaignSpec parse_campaign(const json& campaign, const std::string& source, CampaignPlan& plan) {
+  JsonFields top(campaign, "", source);
+  top.free_text("$schema");  // the JSON Schema an editor checks the file against
+  plan.name = top.name("name");
+  plan.description = top.free_text("description");
+  if (const json* seed = top.optional("seed")) {
+    if (!seed->is_number_integer() || seed->get<std::int64_t>() < 0) {
+      top.fail("seed", "a non-negative integer");
+    }
+    plan.seed = seed->get<std::uint64_t>();
+  }
+  CampaignSpec spec;
+  if (const json* defaults = top.optional("defaults")) {
+    spec.defaults = *defaults;
+    if (!has_placeholder(spec.defaults)) {  // with placeholders: checked in each job
+      check_job_settings(spec.defaults, "defaults", source);
     }
   }
+  const json* sets = top.optional("sets");
+  if (!sets || !sets->is_array() || sets->empty()) {
+    top.fail("sets", "a non-empty array of job sets");
+  }
+  top.finish();
+  for (std::size_t k = 0; k < sets->size(); ++k) {
+    spec.sets.push_back(parse_set((*sets)[k], "sets[" + std::to_string(k) + "]", source));
+    if (!spec.set_by_name.emplace(spec.sets.back().name, k).second) {
+      top.fail(JsonFields::join(spec.sets.back().path, "name"),
+               "a unique set name (\"" + spec.sets.back().name + "\" is used twice)");
+    }
+  }
+  return spec;
+}
 
-  // Sets in dependency order; a reference to a missing set or a cycle is an error.
+// Sets in dependency order; a reference to a missing set or a cycle is an error.
+std::vector<std::size_t> dependency_order(const CampaignSpec& spec, const JsonFields& check) {
+  const auto& sets = spec.sets;
   std::vector<std::size_t> order;
   std::vector<int> mark(sets.size(), 0);  // 0 new, 1 visiting, 2 done
   std::function<void(std::size_t)> visit = [&](std::size_t k) {
@@ -325,13 +291,13 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
     }
     mark[k] = 1;
     if (!sets[k].from_set.empty()) {
-      const auto it = set_by_name.find(sets[k].from_set);
-      if (it == set_by_name.end()) {
-        check.fail(Checker::join(sets[k].from_path, "set"),
+      const auto it = spec.set_by_name.find(sets[k].from_set);
+      if (it == spec.set_by_name.end()) {
+        check.fail(JsonFields::join(sets[k].from_path, "set"),
                    "the name of a set in this campaign (no set \"" + sets[k].from_set + "\")");
       }
       if (!saved_specimens(sets[it->second].stages).contains(sets[k].from_specimen)) {
-        check.fail(Checker::join(sets[k].from_path, "specimen"),
+        check.fail(JsonFields::join(sets[k].from_path, "specimen"),
                    "a specimen that set \"" + sets[k].from_set +
                        "\" saves (no save stage named \"" + sets[k].from_specimen + "\")");
       }
@@ -343,170 +309,277 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
   for (std::size_t k = 0; k < sets.size(); ++k) {
     visit(k);
   }
+  return order;
+}
 
-  // Job counts (a set starting from another takes its count from it) and the jobs each
-  // from-set starts from, chosen reproducibly.
-  std::vector<std::size_t> counts(sets.size(), 0);
-  std::vector<std::vector<std::size_t>> chosen(sets.size());
-  for (const std::size_t k : order) {
-    SetSpec& s = sets[k];
-    std::optional<std::size_t> listed;
-    for (const auto& p : s.parameters) {
-      if (p.kind == "list") {
-        if (listed && *listed != p.value.size()) {
-          check.fail(s.path + ".parameters." + p.name,
-                     "a list as long as the set's other lists (" + std::to_string(*listed) + ")");
-        }
-        listed = p.value.size();
+// The length of a set's listed parameters (all lists of a set are equally long), if any.
+std::optional<std::size_t> listed_length(const SetSpec& s, const JsonFields& check) {
+  std::optional<std::size_t> listed;
+  for (const auto& p : s.parameters) {
+    if (p.kind == "list") {
+      if (listed && *listed != p.value.size()) {
+        check.fail(s.path + ".parameters." + p.name,
+                   "a list as long as the set's other lists (" + std::to_string(*listed) + ")");
       }
+      listed = p.value.size();
     }
+  }
+  return listed;
+}
+
+// The n jobs of a source set of source_count that a from-set starts from, chosen reproducibly.
+std::vector<std::size_t> chosen_sources(const SetSpec& s, std::size_t source_count, std::size_t n,
+                                        std::uint64_t seed) {
+  std::vector<std::size_t> pool(source_count);
+  std::iota(pool.begin(), pool.end(), 0);
+  std::vector<double> key(source_count);
+  for (std::size_t j = 0; j < source_count; ++j) {
+    key[j] = seeded_draw(seed, s.name, "from", j);
+  }
+  std::stable_sort(pool.begin(), pool.end(),
+                   [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  pool.resize(n);
+  std::sort(pool.begin(), pool.end());
+  return pool;
+}
+
+// Job counts (a set starting from another takes its count from it) and the jobs each from-set
+// starts from.
+struct SetCounts {
+  std::vector<std::size_t> counts;
+  std::vector<std::vector<std::size_t>> chosen;
+};
+
+SetCounts count_jobs(const CampaignSpec& spec, const std::vector<std::size_t>& order,
+                     std::uint64_t seed, const JsonFields& check) {
+  SetCounts c{std::vector<std::size_t>(spec.sets.size(), 0),
+              std::vector<std::vector<std::size_t>>(spec.sets.size())};
+  for (const std::size_t k : order) {
+    const SetSpec& s = spec.sets[k];
+    const std::optional<std::size_t> listed = listed_length(s, check);
     if (!s.from_set.empty()) {
-      const std::size_t source_count = counts[set_by_name.at(s.from_set)];
+      const std::size_t source_count = c.counts[spec.set_by_name.at(s.from_set)];
       const std::size_t n = s.from_count ? static_cast<std::size_t>(*s.from_count) : source_count;
       if (n > source_count) {
         check.fail(s.from_path + ".count", "at most the " + std::to_string(source_count) +
                                                " jobs of set \"" + s.from_set + "\"");
       }
-      std::vector<std::size_t> pool(source_count);
-      std::iota(pool.begin(), pool.end(), 0);
-      std::vector<double> key(source_count);
-      for (std::size_t j = 0; j < source_count; ++j) {
-        key[j] = seeded_draw(plan.seed, s.name, "from", j);
-      }
-      std::stable_sort(pool.begin(), pool.end(),
-                       [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
-      pool.resize(n);
-      std::sort(pool.begin(), pool.end());
-      chosen[k] = pool;
-      counts[k] = n;
+      c.chosen[k] = chosen_sources(s, source_count, n, seed);
+      c.counts[k] = n;
     } else if (s.count) {
-      counts[k] = static_cast<std::size_t>(*s.count);
+      c.counts[k] = static_cast<std::size_t>(*s.count);
     } else if (listed) {
-      counts[k] = *listed;
+      c.counts[k] = *listed;
     } else {
-      check.fail(Checker::join(s.path, "count"), "the number of jobs (or a listed parameter)");
+      check.fail(JsonFields::join(s.path, "count"), "the number of jobs (or a listed parameter)");
     }
-    if (listed && *listed != counts[k]) {
+    if (listed && *listed != c.counts[k]) {
       check.fail(s.path + ".parameters",
-                 "lists of the set's job count (" + std::to_string(counts[k]) + ")");
+                 "lists of the set's job count (" + std::to_string(c.counts[k]) + ")");
     }
   }
+  return c;
+}
 
-  // Number the jobs in the file's order, then build them in dependency order.
-  std::vector<std::size_t> first(sets.size(), 0);
+// Everything the jobs of a plan are built from.
+struct Building {
+  const CampaignSpec& spec;
+  const SetCounts& counts;
+  const JsonFields& check;
+  std::vector<std::size_t> first;  // campaign-wide index of each set's first job
+  std::vector<double> final_phi;   // estimated φ at each job's end
+  std::map<std::string, std::size_t> job_by_hash;
+  double memory = 0.0;  // [bytes]
+  bool check_memory = true;
+};
+
+// Numbers the sets' first jobs; refuses a plan whose jobs would not fit in half the memory.
+void number_jobs(Building& b, CampaignPlan& plan) {
   std::size_t total = 0;
   double plan_bytes = 0.0;
-  for (std::size_t k = 0; k < sets.size(); ++k) {
-    first[k] = total;
-    total += counts[k];
-    plan_bytes += static_cast<double>(counts[k]) * planned_job_bytes(sets[k], defaults);
+  b.first.assign(b.spec.sets.size(), 0);
+  for (std::size_t k = 0; k < b.spec.sets.size(); ++k) {
+    b.first[k] = total;
+    total += b.counts.counts[k];
+    plan_bytes += static_cast<double>(b.counts.counts[k]) *
+                  planned_job_bytes(b.spec.sets[k], b.spec.defaults);
   }
-  const double memory = physical_memory_bytes();
-  if (check_memory && plan_bytes > 0.5 * memory) {
-    check.fail("sets", "a plan that fits in memory (" + std::to_string(total) +
-                           " jobs need about " + std::to_string(plan_bytes / 1e9) +
-                           " GB to plan; this machine has " + std::to_string(memory / 1e9) +
-                           " GB, and half of it is the limit)");
+  if (b.check_memory && plan_bytes > 0.5 * b.memory) {
+    b.check.fail("sets", "a plan that fits in memory (" + std::to_string(total) +
+                             " jobs need about " + std::to_string(plan_bytes / 1e9) +
+                             " GB to plan; this machine has " + std::to_string(b.memory / 1e9) +
+                             " GB, and half of it is the limit)");
   }
   plan.jobs.resize(total);
-  plan.sets.resize(sets.size());
-  std::vector<double> final_phi(total, 0.0);
-  std::map<std::string, std::size_t> job_by_hash;
+  plan.sets.resize(b.spec.sets.size());
+  b.final_phi.assign(total, 0.0);
+}
+
+// The job's description with the set's parameters substituted, and the job parsed from it.
+void describe_job(const Building& b, const CampaignPlan& plan, const SetSpec& s, std::size_t k,
+                  PlannedJob& job, std::set<std::string>& used) {
+  const std::size_t j = job.set_index;
+  json values = json::object();
+  values["index"] = j;
+  values["seed"] =
+      static_cast<std::int64_t>(std::ldexp(seeded_draw(plan.seed, s.name, "$seed", j), 31));
+  job.parameters = json::object();
+  for (const auto& p : s.parameters) {
+    values[p.name] = parameter_value(p, plan.seed, s.name, j, b.counts.counts[k]);
+    job.parameters[p.name] = values[p.name];
+  }
+  json description = b.spec.defaults;
+  description.merge_patch(s.overrides);
+  description["stages"] = s.stages;
+  description = substitute(b.check, description, values, s.path, used);
+  const std::string where =
+      b.check.source() + ": " + s.path + " (set " + s.name + ", job " + std::to_string(j) + ")";
+  job.job = parse_job(description, where);
+  job.description = description;
+}
+
+// Where the job's specimen comes from: inserted (grains from the insert stage) or another
+// set's saved specimen. Sets start_phi, the estimated φ it starts at; returns the start's
+// identity for the job's hash.
+json place_start(const Building& b, const CampaignPlan& plan, const SetSpec& s, std::size_t k,
+                 PlannedJob& job, double& start_phi) {
+  const bool inserts = std::holds_alternative<core::InsertStage>(job.job.stages.front());
+  start_phi = 0.0;
+  if (!s.from_set.empty()) {
+    if (inserts) {
+      b.check.fail(s.path + ".stages[0]",
+                   "a first stage other than insert (the set starts from set \"" + s.from_set +
+                       "\"'s specimens)");
+    }
+    const std::size_t source_job =
+        b.first[b.spec.set_by_name.at(s.from_set)] + b.counts.chosen[k][job.set_index];
+    job.source = SpecimenSource{source_job, s.from_specimen};
+    job.grains = plan.jobs[source_job].grains;
+    start_phi = b.final_phi[source_job];
+    return {{"job", plan.jobs[source_job].hash}, {"specimen", s.from_specimen}};
+  }
+  if (!inserts) {
+    b.check.fail(s.path + ".stages[0]",
+                 "an insert stage first (or \"from\": a set whose specimens to start from)");
+  }
+  job.grains =
+      inserted_grains(std::get<core::InsertStage>(job.job.stages.front()), job.job.material);
+  if (job.grains < 2) {
+    b.check.fail(s.path + ".stages[0].insert",
+                 "at least 2 grains (solid_fraction·side³ is less than two grain volumes)");
+  }
+  return nullptr;
+}
+
+// Refuses a specimen too large for this machine or a recording beyond recording.max_rows.
+void check_job_size(const Building& b, const SetSpec& s, const PlannedJob& job, double start_phi) {
+  if (b.check_memory && static_cast<double>(job.grains) * bytes_per_grain > b.memory) {
+    b.check.fail(s.path + ".stages[0].insert",
+                 "a specimen that fits in memory (" + std::to_string(job.grains) +
+                     " grains need about " +
+                     std::to_string(static_cast<double>(job.grains) * bytes_per_grain / 1e9) +
+                     " GB; this machine has " + std::to_string(b.memory / 1e9) + " GB)");
+  }
+  const double rows = estimated_rows(job.job, start_phi);
+  if (rows > static_cast<double>(job.job.recording.max_rows)) {
+    b.check.fail(s.path + ".recording", "a recording of at most recording.max_rows = " +
+                                            std::to_string(job.job.recording.max_rows) +
+                                            " rows per job (job " + std::to_string(job.set_index) +
+                                            " would record about " + std::to_string(rows) +
+                                            "; a larger strain_interval or time_interval)");
+  }
+}
+
+// The set's role: as stated, or derived from its first job; refused when its stages lack what
+// the role's analysis reads.
+JobRole set_role(const Building& b, const SetSpec& s, const core::Job& first_job) {
+  const JobRole role = s.role ? *s.role : derived_role(first_job);
+  const std::string missing = role_mismatch(role, first_job);
+  if (!missing.empty()) {
+    b.check.fail(JsonFields::join(s.path, "role"),
+                 std::string("stages a ") + role_name(role) + " has: " + missing);
+  }
+  return role;
+}
+
+void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k, std::size_t j,
+               std::set<std::string>& used) {
+  PlannedJob& job = plan.jobs[b.first[k] + j];
+  job.index = b.first[k] + j;
+  job.set = s.name;
+  job.set_index = j;
+  plan.sets[k].jobs.push_back(job.index);
+  describe_job(b, plan, s, k, job, used);
+  if (j == 0) {
+    plan.sets[k].role = set_role(b, s, job.job);
+  }
+  job.role = plan.sets[k].role;
+  double start_phi = 0.0;
+  const json start = place_start(b, plan, s, k, job, start_phi);
+  check_job_size(b, s, job, start_phi);
+  job.estimated_steps = estimated_steps(job.job, start_phi);
+  b.final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
+  job.hash = content_hash(json{{"job", job.description}, {"start", start}}.dump());
+  const auto [it, fresh] = b.job_by_hash.emplace(job.hash, job.index);
+  if (!fresh) {
+    const PlannedJob& twin = plan.jobs[it->second];
+    b.check.fail(s.path, "distinct jobs (job " + std::to_string(j) + " is identical to job " +
+                             std::to_string(twin.set_index) + " of set " + twin.set +
+                             "; use \"$seed\" or \"$index\" to make them differ)");
+  }
+}
+
+// Builds the jobs of every set in dependency order (they are numbered in the file's order).
+void build_jobs(Building& b, CampaignPlan& plan, const std::vector<std::size_t>& order) {
   for (const std::size_t k : order) {
-    const SetSpec& s = sets[k];
+    const SetSpec& s = b.spec.sets[k];
     plan.sets[k].name = s.name;
     plan.sets[k].description = s.description;
     std::set<std::string> used;
-    for (std::size_t j = 0; j < counts[k]; ++j) {
-      PlannedJob& job = plan.jobs[first[k] + j];
-      job.index = first[k] + j;
-      job.set = s.name;
-      job.set_index = j;
-      plan.sets[k].jobs.push_back(job.index);
-
-      json values = json::object();
-      values["index"] = j;
-      values["seed"] =
-          static_cast<std::int64_t>(std::ldexp(seeded_draw(plan.seed, s.name, "$seed", j), 31));
-      job.parameters = json::object();
-      for (const auto& p : s.parameters) {
-        values[p.name] = parameter_value(p, plan.seed, s.name, j, counts[k]);
-        job.parameters[p.name] = values[p.name];
-      }
-      json description = defaults;
-      description.merge_patch(s.overrides);
-      description["stages"] = s.stages;
-      description = substitute(check, description, values, s.path, used);
-      const std::string where =
-          source + ": " + s.path + " (set " + s.name + ", job " + std::to_string(j) + ")";
-      try {
-        job.job = parse_job(description, where);
-      } catch (const JobSpecError& e) {
-        throw CampaignSpecError(e.what());
-      }
-      job.description = description;
-
-      const bool inserts = std::holds_alternative<core::InsertStage>(job.job.stages.front());
-      double start_phi = 0.0;
-      json start = nullptr;
-      if (!s.from_set.empty()) {
-        if (inserts) {
-          check.fail(s.path + ".stages[0]",
-                     "a first stage other than insert (the set starts "
-                     "from set \"" +
-                         s.from_set + "\"'s specimens)");
-        }
-        const std::size_t source_job = first[set_by_name.at(s.from_set)] + chosen[k][j];
-        job.source = SpecimenSource{source_job, s.from_specimen};
-        job.grains = plan.jobs[source_job].grains;
-        start_phi = final_phi[source_job];
-        start = {{"job", plan.jobs[source_job].hash}, {"specimen", s.from_specimen}};
-      } else {
-        if (!inserts) {
-          check.fail(s.path + ".stages[0]",
-                     "an insert stage first (or \"from\": a set whose specimens to start from)");
-        }
-        job.grains =
-            inserted_grains(std::get<core::InsertStage>(job.job.stages.front()), job.job.material);
-        if (job.grains < 2) {
-          check.fail(s.path + ".stages[0].insert",
-                     "at least 2 grains (solid_fraction·side³ is "
-                     "less than two grain volumes)");
-        }
-      }
-      if (check_memory && static_cast<double>(job.grains) * bytes_per_grain > memory) {
-        check.fail(s.path + ".stages[0].insert",
-                   "a specimen that fits in memory (" + std::to_string(job.grains) +
-                       " grains need about " +
-                       std::to_string(static_cast<double>(job.grains) * bytes_per_grain / 1e9) +
-                       " GB; this machine has " + std::to_string(memory / 1e9) + " GB)");
-      }
-      job.estimated_steps = estimated_steps(job.job, start_phi);
-      const double rows = estimated_rows(job.job, start_phi);
-      if (rows > static_cast<double>(job.job.recording.max_rows)) {
-        check.fail(s.path + ".recording", "a recording of at most recording.max_rows = " +
-                                              std::to_string(job.job.recording.max_rows) +
-                                              " rows per job (job " + std::to_string(j) +
-                                              " would record about " + std::to_string(rows) +
-                                              "; a larger strain_interval or time_interval)");
-      }
-      final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
-      job.hash = content_hash(json{{"job", description}, {"start", start}}.dump());
-      const auto [it, fresh] = job_by_hash.emplace(job.hash, job.index);
-      if (!fresh) {
-        const PlannedJob& twin = plan.jobs[it->second];
-        check.fail(s.path, "distinct jobs (job " + std::to_string(j) + " is identical to job " +
-                               std::to_string(twin.set_index) + " of set " + twin.set +
-                               "; use \"$seed\" or \"$index\" to make them differ)");
-      }
+    for (std::size_t j = 0; j < b.counts.counts[k]; ++j) {
+      build_job(b, plan, s, k, j, used);
     }
     for (const auto& p : s.parameters) {
       if (!used.contains(p.name)) {
-        check.fail(s.path + ".parameters." + p.name,
-                   "a parameter the stages use (\"$" + p.name + "\" appears nowhere)");
+        b.check.fail(s.path + ".parameters." + p.name,
+                     "a parameter the stages use (\"$" + p.name + "\" appears nowhere)");
       }
     }
   }
+}
+
+// The campaign as hashed and stored: the file's JSON without "$schema" (which names the schema
+// an editor checks the file against; it is not part of the campaign).
+json canonical_campaign(const json& campaign) {
+  json canonical = campaign;
+  if (canonical.is_object()) {
+    canonical.erase("$schema");
+  }
+  return canonical;
+}
+
+}  // namespace
+
+CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory) {
+  CampaignPlan plan;
+  plan.source_file = source;
+  plan.canonical = canonical_campaign(campaign).dump();
+  plan.hash = content_hash(plan.canonical);
+  const CampaignSpec spec = parse_campaign(campaign, source, plan);
+  static const json whole = json::object();
+  const JsonFields check(whole, "", source);  // for errors about the campaign as a whole
+  const std::vector<std::size_t> order = dependency_order(spec, check);
+  const SetCounts counts = count_jobs(spec, order, plan.seed, check);
+  Building building{.spec = spec,
+                    .counts = counts,
+                    .check = check,
+                    .first = {},
+                    .final_phi = {},
+                    .job_by_hash = {},
+                    .memory = physical_memory_bytes(),
+                    .check_memory = check_memory};
+  number_jobs(building, plan);
+  build_jobs(building, plan, order);
   return plan;
 }
 

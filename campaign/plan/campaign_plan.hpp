@@ -11,15 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "job/json_fields.hpp"
+#include "plan/job_role.hpp"
 #include "protocol/job.hpp"
 
 namespace jam::campaign {
 
 /// A campaign that cannot run; the message names the file, the JSON path and what was expected.
-class CampaignSpecError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using CampaignSpecError = SpecError;
 
 /// The saved specimen a job starts from.
 struct SpecimenSource {
@@ -32,8 +31,9 @@ struct PlannedJob {
   std::size_t index = 0;  ///< campaign-wide, in the order of the file's sets
   std::string set;
   std::size_t set_index = 0;
-  nlohmann::json parameters;   ///< this job's parameter values, by name
-  nlohmann::json description;  ///< the job's JSON, as the single-job runner reads it
+  JobRole role = JobRole::other;  ///< its set's
+  nlohmann::json parameters;      ///< this job's parameter values, by name
+  nlohmann::json description;     ///< the job's JSON, as the single-job runner reads it
   core::Job job;
   std::optional<SpecimenSource> source;
   /// content_hash of the canonical JSON of {job description, source job's hash and specimen}:
@@ -47,6 +47,7 @@ struct PlannedJob {
 struct JobSet {
   std::string name;
   std::string description;
+  JobRole role = JobRole::other;  ///< stated in the file, or derived from its first job
   std::vector<std::size_t> jobs;  ///< campaign-wide indices
 };
 

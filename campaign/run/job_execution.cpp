@@ -101,7 +101,8 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     const core::JobResult& result = runner->result();
     execution.steps = result.steps;
     if (!result.outcomes.empty()) {
-      execution.outcome = result.outcomes.back().stage + ": " + result.outcomes.back().outcome;
+      execution.outcome = std::string(core::stage_name(result.outcomes.back().stage)) + ": " +
+                          core::outcome_name(result.outcomes.back().outcome);
     }
     job_file("result", [&] {
       core::write_job_state_file(files.result(job.hash).string(), saved(*runner, job));

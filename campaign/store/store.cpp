@@ -87,6 +87,7 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   for (const auto& set : plan.sets) {
     const Handle group = open_group(root, "/sets/" + set.name, true);
     write_text(group.get(), "description", set.description);
+    write_attribute(group.get(), "role", std::string(role_name(set.role)));
     write_attribute(group.get(), "jobs", static_cast<std::int64_t>(set.jobs.size()));
   }
   if (H5Fflush(root, H5F_SCOPE_GLOBAL) < 0) {
@@ -255,7 +256,9 @@ void Store::write_done(const PlannedJob& job, const core::JobResult& result,
   }
   nlohmann::json outcomes = nlohmann::json::array();
   for (const auto& o : result.outcomes) {
-    outcomes.push_back({{"stage", o.stage}, {"outcome", o.outcome}, {"steps", o.steps}});
+    outcomes.push_back({{"stage", core::stage_name(o.stage)},
+                        {"outcome", core::outcome_name(o.outcome)},
+                        {"steps", o.steps}});
   }
   write_text(group.get(), "outcomes", outcomes.dump());
   write_attribute(group.get(), "steps", result.steps);

@@ -3,12 +3,35 @@
 #include <array>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
 
 namespace jam::campaign {
+
+namespace {
+
+// The role attribute of a set's group; none when the store predates it.
+std::optional<JobRole> stored_role(hid_t root, const std::string& set) {
+  const std::string group = "/sets/" + set;
+  if (!link_exists(root, "/sets") || !link_exists(root, group)) {
+    return std::nullopt;
+  }
+  const Handle g = open_group(root, group, false);
+  if (!has_attribute(g.get(), "role")) {
+    return std::nullopt;
+  }
+  const std::string name = read_string_attribute(g.get(), "role");
+  const std::optional<JobRole> role = role_named(name);
+  if (!role) {
+    throw StoreError(group + ": role \"" + name + "\" is not one of " + role_names());
+  }
+  return role;
+}
+
+}  // namespace
 
 StoreReader::StoreReader(const std::string& path) : path_(path) {
   silence_hdf5_errors();
@@ -57,6 +80,7 @@ StoreReader::StoreReader(const std::string& path) : path_(path) {
     if (count != n) {
       throw StoreError("/jobs/parameters does not have one entry per job");
     }
+    std::map<std::string, std::optional<JobRole>> roles;  // by set
     for (std::size_t k = 0; k < n; ++k) {
       const JobTableEntry& e = table[k];
       StoredJob job;
@@ -64,6 +88,10 @@ StoreReader::StoreReader(const std::string& path) : path_(path) {
       job.hash = e.hash;
       job.set = e.set;
       job.set_index = static_cast<std::size_t>(e.set_index);
+      if (!roles.contains(job.set)) {
+        roles[job.set] = stored_role(root, job.set);
+      }
+      job.role = roles[job.set];
       job.grains = e.grains;
       job.source_index = e.source_index;
       job.status = e.status;
@@ -109,8 +137,16 @@ std::vector<core::StageOutcome> StoreReader::outcomes(const StoredJob& job) cons
   const Handle g = open_group(file_.get(), group_of(job), false);
   std::vector<core::StageOutcome> out;
   for (const auto& o : nlohmann::json::parse(read_text(g.get(), "outcomes"))) {
-    out.push_back({o.at("stage").get<std::string>(), o.at("outcome").get<std::string>(),
-                   o.at("steps").get<std::int64_t>()});
+    const std::string stage = o.at("stage").get<std::string>();
+    const std::string outcome = o.at("outcome").get<std::string>();
+    const std::optional<core::StageKind> kind = core::stage_named(stage);
+    const std::optional<core::Outcome> ending = core::outcome_named(outcome);
+    if (!kind || !ending) {
+      throw StoreError(path_ + ": job " + std::to_string(job.index) +
+                       ": a stage outcome this build does not know (\"" + stage + "\", \"" +
+                       outcome + "\")");
+    }
+    out.push_back({*kind, *ending, o.at("steps").get<std::int64_t>()});
   }
   return out;
 }

@@ -4,10 +4,12 @@
 /// rows, stage outcomes and saved specimens. What analysis and tests read the store through.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "io/state.hpp"
+#include "plan/job_role.hpp"
 #include "protocol/job.hpp"
 #include "store/hdf5_handle.hpp"
 #include "store/store_layout.hpp"
@@ -20,6 +22,9 @@ struct StoredJob {
   std::string hash;
   std::string set;
   std::size_t set_index = 0;
+  /// Its set's role as the store has it; none in a store written before roles were stored
+  /// (the plan of the stored campaign derives it then).
+  std::optional<JobRole> role;
   std::int64_t grains = 0;
   std::int64_t source_index = -1;
   JobStatus status = JobStatus::pending;

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "health/health_limits.hpp"
 #include "material/material.hpp"
 #include "neighbor/neighbor_list.hpp"
-#include "system/blow_up.hpp"
 
 namespace jam::core {
 
@@ -35,11 +35,7 @@ struct State {
   std::int64_t step = 0;
   double time = 0.0;  ///< [s]
 
-  double reference_energy = 0.0;  ///< energy at the last health check [J]
-  bool has_reference_energy = false;
-  bool loaded_since_check = false;  ///< work may have been done on the grains since that check
-  std::int64_t steps_since_check = 0;
-  std::int64_t growing_checks = 0;  ///< consecutive checks at which energy grew without load
+  HealthHistory health_history;  ///< what the health checks carry from one to the next
 
   /// Calls v(name, field) for every field, in a fixed order.
   template <class Visitor>
@@ -80,11 +76,11 @@ struct State {
     v("neighbors/build_count", neighbors.build_count);
     v("clock/step", step);
     v("clock/time", time);
-    v("health/reference_energy", reference_energy);
-    v("health/has_reference_energy", has_reference_energy);
-    v("health/loaded_since_check", loaded_since_check);
-    v("health/steps_since_check", steps_since_check);
-    v("health/growing_checks", growing_checks);
+    v("health/reference_energy", health_history.reference_energy);
+    v("health/has_reference_energy", health_history.has_reference_energy);
+    v("health/loaded_since_check", health_history.loaded_since_check);
+    v("health/steps_since_check", health_history.steps_since_check);
+    v("health/growing_checks", health_history.growing_checks);
   }
 
   /// Throws std::invalid_argument naming the first field whose size is inconsistent.

@@ -23,23 +23,12 @@ double Material::grain_mass(double d) const {
 }
 
 void Material::validate(const std::string& where) const {
-  auto require = [&](bool ok, const char* field, const char* expected) {
-    if (!ok) {
-      throw std::invalid_argument(where + "." + field + ": expected " + expected);
-    }
-  };
-  require(std::isfinite(diameter) && diameter > 0.0, "diameter", "a positive length in m");
-  require(std::isfinite(density) && density > 0.0, "density", "a positive density in kg/m^3");
-  require(std::isfinite(young_modulus) && young_modulus > 0.0, "young_modulus",
-          "a positive modulus in Pa");
-  require(std::isfinite(stiffness_ratio) && stiffness_ratio > 0.0, "stiffness_ratio",
-          "kappa = k_n/k_t > 0");
-  require(std::isfinite(normal_damping) && normal_damping >= 0.0 && normal_damping < 1.0,
-          "normal_damping", "a damping ratio in [0, 1)");
-  require(
-      std::isfinite(tangential_damping) && tangential_damping >= 0.0 && tangential_damping < 1.0,
-      "tangential_damping", "a damping ratio in [0, 1)");
-  require(std::isfinite(friction) && friction >= 0.0, "friction", "a coefficient >= 0");
+  visit_ranges(*this,
+               [&](const char* field, double value, const auto& valid, const char* expected) {
+                 if (!std::isfinite(value) || !valid(value)) {
+                   throw std::invalid_argument(where + "." + field + ": expected " + expected);
+                 }
+               });
 }
 
 }  // namespace jam::core

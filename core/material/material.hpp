@@ -29,6 +29,22 @@ struct Material {
   /// True when any dashpot is active.
   bool damped() const { return normal_damping > 0.0 || tangential_damping > 0.0; }
 
+  /// Calls v(name, field, valid, expected) for every numeric field, valid(x) its range and
+  /// expected its description: the one list of the material's ranges, which validate() and the
+  /// job reader check. Self is Material or const Material.
+  template <class Self, class Visitor>
+  static void visit_ranges(Self& m, Visitor&& v) {
+    const auto positive = [](double x) { return x > 0.0; };
+    const auto damping = [](double x) { return x >= 0.0 && x < 1.0; };
+    v("diameter", m.diameter, positive, "a positive length in m");
+    v("density", m.density, positive, "a positive density in kg/m^3");
+    v("young_modulus", m.young_modulus, positive, "a positive modulus in Pa");
+    v("stiffness_ratio", m.stiffness_ratio, positive, "kappa = k_n/k_t > 0");
+    v("normal_damping", m.normal_damping, damping, "a damping ratio in [0, 1)");
+    v("tangential_damping", m.tangential_damping, damping, "a damping ratio in [0, 1)");
+    v(
+        "friction", m.friction, [](double x) { return x >= 0.0; }, "a coefficient >= 0");
+  }
   /// Throws std::invalid_argument naming the first field out of range (prefix: where it came from).
   void validate(const std::string& where = "material") const;
 };

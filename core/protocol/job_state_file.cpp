@@ -1,6 +1,7 @@
 #include "protocol/job_state_file.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "io/field_file.hpp"
 
@@ -14,18 +15,45 @@ void visit_prefixed(State& state, const std::string& prefix, Visitor& v) {
   state.visit([&](const char* name, auto& field) { v(prefix + name, field); });
 }
 
-// Copies a per-row member into a column, lets v see the column, and copies it back: writing
-// sees the rows' values, reading fills them.
-template <class Value, class Visitor, class Member>
-void visit_column(std::vector<Row>& rows, const std::string& name, Visitor& v, Member member) {
-  std::vector<Value> column(rows.size());
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    column[k] = static_cast<Value>(member(rows[k]));
+// The rows as one column per RowColumn under rows/NAME, each passed to v as a vector (stage as
+// int64): writing sees the rows' values, reading fills them. A file written before the names
+// were unified holds some columns under their former names; those are read from there.
+template <class Visitor>
+void visit_rows(std::vector<Row>& rows, Visitor& v) {
+  visit_row_columns([&](const RowColumn& c, auto field) {
+    using Member = std::remove_reference_t<decltype(field(rows.front()))>;
+    using Value = StoredColumnType<Member>;
+    std::vector<Value> column(rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      column[k] = static_cast<Value>(field(rows[k]));
+    }
+    std::string name = std::string("rows/") + c.name;
+    if constexpr (std::is_same_v<Visitor, FieldFileReader>) {
+      if (c.checkpoint_name_before && !v.has(name)) {
+        name = std::string("rows/") + c.checkpoint_name_before;
+      }
+    }
+    v(name, column);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      field(rows[k]) = static_cast<Member>(column[k]);
+    }
+  });
+}
+
+// An outcome's stage and outcome by their names: writing sees the names, reading parses them.
+template <class Visitor>
+void visit_outcome(StageOutcome& o, const std::string& at, Visitor& v) {
+  std::string stage = stage_name(o.stage), outcome = outcome_name(o.outcome);
+  v(at + "stage", stage);
+  v(at + "outcome", outcome);
+  const std::optional<StageKind> stage_kind = stage_named(stage);
+  const std::optional<Outcome> ending = outcome_named(outcome);
+  if (!stage_kind || !ending) {
+    throw std::invalid_argument(at + ": not a stage and outcome this build knows (\"" + stage +
+                                "\", \"" + outcome + "\")");
   }
-  v("rows/" + name, column);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    member(rows[k]) = static_cast<std::remove_reference_t<decltype(member(rows[k]))>>(column[k]);
-  }
+  o.stage = *stage_kind;
+  o.outcome = *ending;
 }
 
 // The single field list of a JobState, used by the writer and the reader alike.
@@ -42,21 +70,10 @@ void visit_job_state(JobState& s, Visitor& v) {
     visit_prefixed(*s.simulation, "simulation/", v);
   }
   StageProgress& p = s.progress;
-  v("progress/stage", p.stage);
-  v("progress/steps_in_stage", p.steps_in_stage);
-  v("progress/started", p.started);
-  v("progress/phase", p.phase);
-  v("progress/pressure_side", p.pressure_side);
-  v("progress/capped", p.capped);
-  v("progress/fire_mixing", p.fire_mixing);
-  v("progress/fire_uphill_free", p.fire_uphill_free);
-  v("progress/restore_overlap_limit", p.restore_overlap_limit);
-  v("progress/start_strain", p.start_strain);
-  v("progress/last_row_strain", p.last_row_strain);
-  v("progress/last_row_time", p.last_row_time);
-  v("progress/sample_strain", p.sample_strain);
-  v("progress/sample_pressure", p.sample_pressure);
-  v("progress/sample_deviatoric", p.sample_deviatoric);
+  p.visit(v);
+  p.relax.visit(v);
+  p.isotropic.visit(v);
+  p.shear.visit(v);
 
   JobResult& r = s.result;
   v("result/finished", r.finished);
@@ -64,48 +81,14 @@ void visit_job_state(JobState& s, Visitor& v) {
   auto row_count = static_cast<std::int64_t>(r.rows.size());
   v("result/row_count", row_count);
   r.rows.resize(static_cast<std::size_t>(row_count));
-  auto& rows = r.rows;
-  visit_column<std::int64_t>(
-      rows, "step", v, [](Row & w) -> auto& { return w.step; });
-  visit_column<double>(
-      rows, "time", v, [](Row & w) -> auto& { return w.time; });
-  for (int a = 0; a < 3; ++a) {
-    visit_column<double>(
-        rows, "strain_" + std::to_string(a + 1), v, [a](Row & w) -> auto& { return w.strain[a]; });
-  }
-  visit_column<double>(
-      rows, "solid_fraction", v, [](Row & w) -> auto& { return w.solid_fraction; });
-  for (std::size_t c = 0; c < 6; ++c) {
-    visit_column<double>(
-        rows, "stress_" + std::to_string(c), v, [c](Row & w) -> auto& { return w.stress[c]; });
-  }
-  visit_column<double>(
-      rows, "pressure", v, [](Row & w) -> auto& { return w.pressure; });
-  visit_column<double>(
-      rows, "deviatoric", v, [](Row & w) -> auto& { return w.deviatoric; });
-  visit_column<double>(
-      rows, "coordination", v, [](Row & w) -> auto& { return w.coordination; });
-  visit_column<double>(
-      rows, "non_rattler_coordination", v,
-      [](Row & w) -> auto& { return w.non_rattler_coordination; });
-  visit_column<double>(
-      rows, "rattler_fraction", v, [](Row & w) -> auto& { return w.rattler_fraction; });
-  visit_column<double>(
-      rows, "kinetic_energy", v, [](Row & w) -> auto& { return w.kinetic_energy; });
-  visit_column<double>(
-      rows, "unbalanced_force_ratio", v, [](Row & w) -> auto& { return w.unbalanced_force_ratio; });
-  visit_column<double>(
-      rows, "friction", v, [](Row & w) -> auto& { return w.friction; });
-  visit_column<std::int64_t>(
-      rows, "stage", v, [](Row & w) -> auto& { return w.stage; });
+  visit_rows(r.rows, v);
 
   auto outcome_count = static_cast<std::int64_t>(r.outcomes.size());
   v("result/outcome_count", outcome_count);
   r.outcomes.resize(static_cast<std::size_t>(outcome_count));
   for (std::size_t k = 0; k < r.outcomes.size(); ++k) {
     const std::string at = "outcomes/" + std::to_string(k) + "/";
-    v(at + "stage", r.outcomes[k].stage);
-    v(at + "outcome", r.outcomes[k].outcome);
+    visit_outcome(r.outcomes[k], at, v);
     v(at + "steps", r.outcomes[k].steps);
   }
   auto specimen_count = static_cast<std::int64_t>(r.specimens.size());
@@ -130,11 +113,11 @@ void write_job_state_file(const std::string& path, JobState state) {
 JobState read_job_state_file(const std::string& path) {
   FieldFileReader reader(path);
   JobState state;
-  visit_job_state(state, reader);
   if (reader.has("job/identity")) {  // absent from files written before it existed
     reader("job/identity", state.job_identity);
   }
   try {
+    visit_job_state(state, reader);
     if (state.simulation) {
       state.simulation->validate();
     }

@@ -18,16 +18,6 @@ struct WindowStatistics {
   double relative_scatter = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// y = slope·x + intercept.
-struct StraightLine {
-  double slope = 0.0;
-  double intercept = 0.0;
-};
-
-/// The least-squares line of y against x (equal lengths, at least one sample); slope 0 when x
-/// does not vary.
-StraightLine least_squares_line(std::span<const double> x, std::span<const double> y);
-
 /// Mean, trend and scatter of x against strain (equal lengths, at least one sample; strain
 /// non-decreasing). A window of zero strain span has no trend.
 WindowStatistics window_statistics(std::span<const double> strain, std::span<const double> x);

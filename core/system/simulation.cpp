@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "contact/force_loop.hpp"
@@ -49,14 +48,9 @@ Simulation::Simulation(const State& state)
       requested_time_step_(state.time_step),
       forced_time_step_(state.forced_time_step),
       spatial_sort_(state.spatial_sort),
-      health_(state.health),
+      health_(state.health, state.health_history),
       step_(state.step),
-      time_(state.time),
-      reference_energy_(state.reference_energy),
-      has_reference_energy_(state.has_reference_energy),
-      loaded_since_check_(state.loaded_since_check),
-      steps_since_check_(state.steps_since_check),
-      growing_checks_(state.growing_checks) {
+      time_(state.time) {
   state.validate();
   material_.validate("state material");
   cell_.set_strain_rate(state.strain_rate);
@@ -80,7 +74,7 @@ State Simulation::save() const {
   s.time_step = requested_time_step_;
   s.forced_time_step = forced_time_step_;
   s.spatial_sort = spatial_sort_;
-  s.health = health_;
+  s.health = health_.limits();
   s.reference_lengths = cell_.reference_lengths();
   s.strain = cell_.strain();
   s.strain_rate = cell_.strain_rate();
@@ -93,11 +87,7 @@ State Simulation::save() const {
   s.neighbors = neighbors_.snapshot();
   s.step = step_;
   s.time = time_;
-  s.reference_energy = reference_energy_;
-  s.has_reference_energy = has_reference_energy_;
-  s.loaded_since_check = loaded_since_check_;
-  s.steps_since_check = steps_since_check_;
-  s.growing_checks = growing_checks_;
+  s.health_history = health_.history();
   return s;
 }
 
@@ -170,34 +160,26 @@ void Simulation::set_friction(double friction) {
   if (friction == 0.0) {
     neighbors_.clear_history();
   }
-  loaded_since_check_ = true;
+  health_.mark_loaded();
   update_time_step();  // friction stiffens every contact's tangential-rotational mode
 }
 
 void Simulation::set_health_limits(const HealthLimits& limits) {
-  if (limits.interval < 1 || !(limits.largest_overlap > 0.0) || !(limits.energy_growth >= 0.0) ||
-      limits.energy_growth_checks < 1) {
-    throw std::invalid_argument(
-        "options.health: expected interval >= 1, largest_overlap > 0, energy_growth >= 0, "
-        "energy_growth_checks >= 1");
-  }
-  health_ = limits;
+  health_.set_limits(limits);
 }
 
 Particles& Simulation::mutable_particles() {
-  loaded_since_check_ = true;
+  health_.mark_loaded();
   return particles_;
 }
 
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s) {
-    // The first step of a run without a reference energy is a check, so that a blow-up within
-    // the first interval is measured against the state it started from.
-    if (!has_reference_energy_ || steps_since_check_ + 1 >= health_.interval) {
+    if (health_.check_due()) {
       step_observed();
     } else {
       advance<false>(nullptr);
-      ++steps_since_check_;
+      health_.count_unchecked_step();
     }
   }
 }
@@ -205,8 +187,7 @@ void Simulation::run(std::int64_t steps) {
 Observation Simulation::step_observed() {
   Observation observation;
   advance<true>(&observation);
-  steps_since_check_ = 0;
-  check_health(observation);
+  health_.check(observation, particles_, material_, !cell_.strain_rate().isZero(0.0));
   return observation;
 }
 
@@ -257,47 +238,8 @@ void Simulation::advance(Observation* observation) {
   ++step_;
   time_ += time_step_;
   if (!cell_.strain_rate().isZero(0.0)) {
-    loaded_since_check_ = true;
+    health_.mark_loaded();
   }
-}
-
-void Simulation::check_health(const Observation& o) {
-  const bool finite = particles_.position.allFinite() && particles_.velocity.allFinite() &&
-                      particles_.spin.allFinite() && o.stress.allFinite() &&
-                      std::isfinite(o.kinetic_energy()) && std::isfinite(o.elastic_energy);
-  if (!finite) {
-    throw NumericalBlowUp("non-finite positions, velocities, spins, stress or energy", o.step);
-  }
-  if (o.largest_overlap > health_.largest_overlap) {
-    std::ostringstream msg;
-    msg << "an overlap of " << o.largest_overlap << " of the contact distance exceeds the limit "
-        << health_.largest_overlap;
-    throw NumericalBlowUp(msg.str(), o.step);
-  }
-  const double energy = o.kinetic_energy() + o.elastic_energy;
-  // Without deformation or a change of the law no work enters, so energy can only decay; the
-  // floor is the energy of overlaps of 1e-9 contact distance per grain.
-  const double diameter = 2.0 * particles_.radius.maxCoeff();
-  const double floor = 0.5 * material_.normal_stiffness(diameter, diameter) *
-                       std::pow(1e-9 * diameter, 2) * static_cast<double>(particles_.size());
-  const bool grew = has_reference_energy_ && !loaded_since_check_ &&
-                    energy > (1.0 + health_.energy_growth) * reference_energy_ + floor;
-  growing_checks_ = grew ? growing_checks_ + 1 : 0;
-  const bool jumped = has_reference_energy_ && !loaded_since_check_ &&
-                      energy > health_.energy_jump * reference_energy_ + floor;
-  if (jumped || growing_checks_ >= health_.energy_growth_checks) {
-    std::ostringstream msg;
-    msg << "kinetic + elastic energy grew from " << reference_energy_ << " J to " << energy
-        << " J without any load";
-    if (!jumped) {
-      msg << ", by more than " << 100.0 * health_.energy_growth << " % at each of "
-          << growing_checks_ << " consecutive checks";
-    }
-    throw NumericalBlowUp(msg.str(), o.step);
-  }
-  reference_energy_ = energy;
-  has_reference_energy_ = true;
-  loaded_since_check_ = !cell_.strain_rate().isZero(0.0);
 }
 
 }  // namespace jam::core

@@ -8,13 +8,14 @@
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/scene.hpp"
+#include "health/blow_up.hpp"
+#include "health/health_monitor.hpp"
 #include "integrate/packing_time_step.hpp"
 #include "io/state.hpp"
 #include "material/material.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "observe/observation.hpp"
 #include "particles/particles.hpp"
-#include "system/blow_up.hpp"
 
 namespace jam::core {
 
@@ -56,7 +57,7 @@ class Simulation {
   /// Sets μ; switching friction off drops the contact history. Re-checks the time step.
   void set_friction(double friction);
   /// Limits of the blow-up checks in force.
-  const HealthLimits& health_limits() const { return health_; }
+  const HealthLimits& health_limits() const { return health_.limits(); }
   /// Replaces the limits (a relaxation from a heavily overlapped insertion allows larger overlaps).
   void set_health_limits(const HealthLimits& limits);
   /// Grains, for a protocol that must change them (marks the state as loaded for the energy check).
@@ -84,7 +85,6 @@ class Simulation {
  private:
   template <bool Observe>
   void advance(Observation* observation);
-  void check_health(const Observation& observation);
   void configure_scene();
   void require_stable_time_step() const;
   void update_time_step();
@@ -100,14 +100,9 @@ class Simulation {
   bool forced_time_step_ = false;
   PackingTimeStep packing_time_step_;
   bool spatial_sort_ = true;
-  HealthLimits health_;
+  HealthMonitor health_;
   std::int64_t step_ = 0;
   double time_ = 0.0;
-  double reference_energy_ = 0.0;
-  bool has_reference_energy_ = false;
-  bool loaded_since_check_ = false;
-  std::int64_t steps_since_check_ = 0;
-  std::int64_t growing_checks_ = 0;
 };
 
 }  // namespace jam::core

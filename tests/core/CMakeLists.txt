@@ -1,5 +1,5 @@
 # One test binary per core folder, mirroring core/.
-foreach(area material cell neighbor contact integrate observe io system protocol)
+foreach(area material cell neighbor contact integrate observe io health numeric system protocol)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(sources)
     add_executable(test_core_${area} ${sources})

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace jam::campaign {
 namespace {
@@ -265,6 +267,130 @@ TEST(CampaignPlan, ShippedCampaignsExpandToTheirStatedScale) {
   }
   EXPECT_GT(largest, 13000);
   EXPECT_LT(largest, 16000);
+}
+
+TEST(CampaignPlan, AMisspeltKeyIsRefusedWithTheNearestKnownOne) {
+  json campaign = campaign_with(json::array({compression_set()}));
+  json top = campaign;
+  top["sed"] = 1;
+  EXPECT_NE(error_of(top).find("did you mean \"seed\"?"), std::string::npos) << error_of(top);
+  json stage = campaign;
+  stage["sets"][0]["stages"][1]["relax"]["frction"] = 0.1;
+  EXPECT_NE(error_of(stage).find("relax.frction: expected no such field here (unknown key; "
+                                 "did you mean \"friction\"?)"),
+            std::string::npos)
+      << error_of(stage);
+  json set = campaign;
+  set["sets"][0]["parameter"] = set["sets"][0]["parameters"];
+  set["sets"][0].erase("parameters");
+  EXPECT_NE(error_of(set).find("sets[0].parameter: expected no such field here (unknown key; "
+                               "did you mean \"parameters\"?)"),
+            std::string::npos)
+      << error_of(set);
+  json far = campaign;
+  far["colour"] = "red";  // nothing near it: no suggestion
+  EXPECT_NE(error_of(far).find("colour: expected no such field here (unknown key)"),
+            std::string::npos)
+      << error_of(far);
+  json kind = campaign;
+  kind["sets"][0]["stages"][1] = {{"relx", {{"friction", 0.0}}}};
+  EXPECT_NE(error_of(kind).find("did you mean \"relax\"?"), std::string::npos) << error_of(kind);
+}
+
+TEST(CampaignPlan, ASchemaKeyIsAcceptedAndLeavesTheCampaignsIdentity) {
+  const json campaign = campaign_with(json::array({compression_set()}));
+  json with_schema = campaign;
+  with_schema["$schema"] = "../docs/campaign.schema.json";
+  const CampaignPlan a = plan_campaign(campaign, "c.json");
+  const CampaignPlan b = plan_campaign(with_schema, "c.json");
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.jobs.at(0).hash, b.jobs.at(0).hash);
+  with_schema["$schema"] = 3;
+  EXPECT_NE(error_of(with_schema).find("c.json: $schema: expected a string"), std::string::npos);
+}
+
+TEST(CampaignPlan, AnErrorInTheDefaultsIsReportedAtItsOwnPath) {
+  json campaign = campaign_with(json::array({compression_set()}));
+  campaign["defaults"] = {{"material", {{"diameter", -1.0}}}};
+  const std::string message = error_of(campaign);
+  EXPECT_EQ(message.rfind("c.json: defaults.material.diameter: expected", 0), 0u) << message;
+  campaign["defaults"] = {{"recording", {{"strain_intervl", 1e-3}}}};
+  EXPECT_NE(error_of(campaign).find("c.json: defaults.recording.strain_intervl: expected no such "
+                                    "field here (unknown key; did you mean \"strain_interval\"?)"),
+            std::string::npos)
+      << error_of(campaign);
+  campaign["defaults"] = {{"stages", json::array()}};
+  EXPECT_NE(error_of(campaign).find("c.json: defaults.stages: expected no such field"),
+            std::string::npos)
+      << error_of(campaign);
+}
+
+json varying_friction_set() {
+  return json::parse(R"({
+    "name": "map", "count": 2,
+    "parameters": {"mu_0": {"log": [0.01, 1.0]}},
+    "stages": [
+      {"insert": {"solid_fraction": 0.6, "side": 1e-3, "seed": "$seed"}},
+      {"relax": {"friction": "$mu_0"}},
+      {"relax": {"friction": 0.5}}
+    ]})");
+}
+
+TEST(CampaignPlan, EachSetsRoleIsDerivedOnceFromItsStages) {
+  json compression = compression_set();
+  compression["name"] = "tests";
+  compression["stages"].erase(3);  // no save: a compression test
+  json expansion = compression_set();
+  expansion["name"] = "looser";
+  expansion["stages"][2]["isotropic"]["strain_rate"] = -1.0;
+  const json shear = json::parse(R"({"name": "shear", "from": {"set": "compression",
+      "specimen": "dense"}, "stages": [{"shear": {"b": 0.5}}]})");
+  const CampaignPlan plan = plan_campaign(
+      campaign_with({compression_set(), compression, expansion, varying_friction_set(), shear}),
+      "c.json");
+  ASSERT_EQ(plan.sets.size(), 5u);
+  EXPECT_EQ(plan.sets[0].role, JobRole::dense_specimen);
+  EXPECT_EQ(plan.sets[1].role, JobRole::compression_test);
+  EXPECT_EQ(plan.sets[2].role, JobRole::loose_specimen);
+  EXPECT_EQ(plan.sets[3].role, JobRole::varying_friction);
+  EXPECT_EQ(plan.sets[4].role, JobRole::shear_test);
+  for (const auto& job : plan.jobs) {
+    const auto set = std::find_if(plan.sets.begin(), plan.sets.end(),
+                                  [&](const JobSet& s) { return s.name == job.set; });
+    EXPECT_EQ(job.role, set->role) << job.set;
+  }
+}
+
+TEST(CampaignPlan, AStatedRoleIsUsedWhenItsStagesAllowIt) {
+  json set = compression_set();
+  set["role"] = "compression_test";  // saved, but stated a test: the analysis fits it
+  EXPECT_EQ(plan_campaign(campaign_with(json::array({set})), "c.json").sets[0].role,
+            JobRole::compression_test);
+  set["role"] = "loose";
+  EXPECT_NE(error_of(campaign_with(json::array({set})))
+                .find("sets[0].role: expected one of "
+                      "\"compression_test\", \"dense_specimen\""),
+            std::string::npos)
+      << error_of(campaign_with(json::array({set})));
+  set["role"] = "shear_test";
+  EXPECT_NE(error_of(campaign_with(json::array({set})))
+                .find("sets[0].role: expected stages a shear_test has: a shear stage"),
+            std::string::npos)
+      << error_of(campaign_with(json::array({set})));
+}
+
+TEST(CampaignPlan, TheShippedCampaignsSetsHaveThePapersRoles) {
+  const CampaignPlan quick = read_campaign_file(std::string(JAM_SHIPPED_CAMPAIGNS) + "/quick.json");
+  std::map<std::string, JobRole> roles;
+  for (const auto& s : quick.sets) {
+    roles[s.name] = s.role;
+  }
+  EXPECT_EQ(roles.at("compression"), JobRole::compression_test);
+  EXPECT_EQ(roles.at("dense"), JobRole::dense_specimen);
+  EXPECT_EQ(roles.at("varying_friction_063"), JobRole::varying_friction);
+  EXPECT_EQ(roles.at("loose"), JobRole::loose_specimen);
+  EXPECT_EQ(roles.at("shear_dense"), JobRole::shear_test);
+  EXPECT_EQ(roles.at("shear_loose"), JobRole::shear_test);
 }
 
 }  // namespace

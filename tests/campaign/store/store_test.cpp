@@ -79,7 +79,7 @@ TEST_F(StoreTest, DoneJobRoundTripsRowsAndSpecimenExactly) {
     EXPECT_EQ(rows[k].stage, result_->rows[k].stage);
   }
   ASSERT_EQ(reader.outcomes(job).size(), result_->outcomes.size());
-  EXPECT_EQ(reader.outcomes(job).back().stage, "save");
+  EXPECT_EQ(reader.outcomes(job).back().stage, core::StageKind::save);
   EXPECT_EQ(reader.specimen_names(job), std::vector<std::string>{"dense"});
   const core::State stored = reader.specimen(job, "dense");
   const core::State& saved = result_->specimens.front().state;
@@ -316,6 +316,30 @@ TEST_F(StoreTest, ADamagedStoreNamesItsProofOfIdentity) {
     EXPECT_NE(std::string(e.what()).find("a damaged store of this campaign"), std::string::npos)
         << e.what();
     EXPECT_NE(std::string(e.what()).find(plan_->hash), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(StoreTest, EachJobCarriesItsSetsRoleAndAStoreWithoutRolesHasNone) {
+  { Store store(path_, *plan_); }
+  {
+    const StoreReader reader(path_);
+    for (const StoredJob& job : reader.jobs()) {
+      ASSERT_TRUE(job.role.has_value()) << job.set;
+      EXPECT_EQ(*job.role, plan_->jobs[job.index].role) << job.set;
+    }
+    EXPECT_EQ(reader.jobs()[2].role, JobRole::dense_specimen);
+  }
+  // A store written before roles were stored: no role attribute on the sets' groups.
+  {
+    const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, path_);
+    for (const auto& set : plan_->sets) {
+      ASSERT_GE(H5Adelete_by_name(file.get(), ("/sets/" + set.name).c_str(), "role", H5P_DEFAULT),
+                0);
+    }
+  }
+  const StoreReader older(path_);
+  for (const StoredJob& job : older.jobs()) {
+    EXPECT_FALSE(job.role.has_value()) << job.set;
   }
 }
 

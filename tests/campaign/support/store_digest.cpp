@@ -58,20 +58,8 @@ int main(int argc, char** argv) {
       if (job.status == jam::campaign::JobStatus::done) {
         Bytes rows;
         for (const auto& r : store.rows(job)) {
-          rows.append(&r.step, 1);
-          rows.append(&r.time, 1);
-          rows.append(r.strain.data(), 3);
-          rows.append(&r.solid_fraction, 1);
-          rows.append(r.stress.data(), 6);
-          rows.append(&r.pressure, 1);
-          rows.append(&r.deviatoric, 1);
-          rows.append(&r.coordination, 1);
-          rows.append(&r.non_rattler_coordination, 1);
-          rows.append(&r.rattler_fraction, 1);
-          rows.append(&r.kinetic_energy, 1);
-          rows.append(&r.unbalanced_force_ratio, 1);
-          rows.append(&r.friction, 1);
-          rows.append(&r.stage, 1);
+          jam::core::visit_row_columns(
+              [&](const jam::core::RowColumn&, auto field) { rows.append(&field(r), 1); });
         }
         std::cout << " rows " << store.rows(job).size() << " "
                   << jam::campaign::content_hash(rows.bytes()) << " steps " << job.steps;

@@ -62,8 +62,8 @@ void expect_identical(const Simulation& a, const Simulation& b) {
   EXPECT_TRUE(sa.neighbors.tangential_spring == sb.neighbors.tangential_spring) << "springs differ";
   EXPECT_EQ(sa.neighbors.build_count, sb.neighbors.build_count);
   EXPECT_EQ(sa.neighbors.displacement_bound, sb.neighbors.displacement_bound);
-  EXPECT_EQ(sa.reference_energy, sb.reference_energy);
-  EXPECT_EQ(sa.steps_since_check, sb.steps_since_check);
+  EXPECT_EQ(sa.health_history.reference_energy, sb.health_history.reference_energy);
+  EXPECT_EQ(sa.health_history.steps_since_check, sb.health_history.steps_since_check);
 }
 
 TEST(StateFile, RestoredRunContinuesBitForBitAcrossRebuilds) {

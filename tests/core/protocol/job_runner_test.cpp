@@ -162,23 +162,10 @@ TEST(JobRunner, AJobRecordingMoreRowsThanItsLimitFailsWithTheNumbers) {
   EXPECT_EQ(runner.result().rows.size(), 20u);
 }
 
-TEST(Row, TheFirstNonFiniteColumnIsNamed) {
-  Row row;
-  EXPECT_EQ(first_non_finite(row), nullptr);
-  row.deviatoric = std::numeric_limits<double>::infinity();
-  EXPECT_STREQ(first_non_finite(row), "q");
-  row.unbalanced_force_ratio = std::nan("");
-  EXPECT_STREQ(first_non_finite(row), "q");
-  row.deviatoric = 0.0;
-  EXPECT_STREQ(first_non_finite(row), "unbalanced_force_ratio");
-  row.stress[4] = -std::numeric_limits<double>::infinity();
-  EXPECT_STREQ(first_non_finite(row), "stress_xz");
-}
-
 TEST(Relax, FrictionlessRelaxationOfAnOverlappedInsertionLeavesNoLargeOverlap) {
   const JobResult& r = prepared();
   ASSERT_GE(r.outcomes.size(), 2u);
-  EXPECT_EQ(r.outcomes[1].stage, "relax");
+  EXPECT_EQ(r.outcomes[1].stage, StageKind::relax);
   // The insertion starts with overlaps of a sizeable fraction of D; the relaxation removes them
   // without a blow-up. The last row of the stage is its end.
   const Row* first = nullptr;
@@ -210,7 +197,7 @@ TEST(Isotropic, PressureIsZeroBeforeJammingAndRisesAfter) {
   }
   EXPECT_LT(rows.front()->pressure, 1e-6);
   EXPECT_GE(rows.back()->pressure, 1e-3);
-  EXPECT_EQ(r.outcomes[4].outcome, "target_pressure");
+  EXPECT_EQ(r.outcomes[4].outcome, Outcome::target_pressure);
   // Once the specimen carries 1e-4, pressure keeps rising within 10 % noise.
   double highest = 0.0;
   for (const Row* row : rows) {
@@ -240,7 +227,7 @@ TEST(Isotropic, ExpansionStopsAtTheTargetPressureFromAbove) {
   expand.check_interval = 20;
   const JobResult result = run_on_prepared(expand, 1e-4);
   ASSERT_EQ(result.outcomes.size(), 1u);
-  EXPECT_EQ(result.outcomes[0].outcome, "target_pressure");
+  EXPECT_EQ(result.outcomes[0].outcome, Outcome::target_pressure);
   const Row& end = result.rows.back();
   EXPECT_LE(end.pressure, 4e-4);
   EXPECT_NEAR(end.pressure, 4e-4, 0.1 * 4e-4);  // one check interval of unloading
@@ -260,7 +247,7 @@ TEST(Isotropic, ATargetPressureAlreadyPassedEndsTheStageAtOnce) {
   expand.check_interval = 20;
   const JobResult result = run_on_prepared(expand);
   ASSERT_EQ(result.outcomes.size(), 1u);
-  EXPECT_EQ(result.outcomes[0].outcome, "target_pressure_passed");
+  EXPECT_EQ(result.outcomes[0].outcome, Outcome::target_pressure_passed);
   EXPECT_EQ(result.outcomes[0].steps, 20);
 }
 
@@ -272,7 +259,7 @@ TEST(Isotropic, AnExpandedGasStopsAtTheSolidFractionBound) {
   expand.minimum_solid_fraction = runner_start_solid_fraction(prepared()) - 0.01;
   const JobResult result = run_on_prepared(expand);
   ASSERT_EQ(result.outcomes.size(), 1u);
-  EXPECT_EQ(result.outcomes[0].outcome, "solid_fraction_limit");
+  EXPECT_EQ(result.outcomes[0].outcome, Outcome::solid_fraction_limit);
   // Within one check interval (50 steps at 200/s: 8.4e-4 of volume) below the bound.
   const double end = result.rows.back().solid_fraction;
   EXPECT_LE(end, expand.minimum_solid_fraction);
@@ -289,7 +276,7 @@ TEST(Isotropic, AStrainRateTooSlowForAnyTargetEndsAtItsStepCap) {
   JobRunner runner(job);
   runner.run_to_end();
   ASSERT_EQ(runner.result().outcomes.size(), 3u);
-  EXPECT_EQ(runner.result().outcomes.back().outcome, "step_limit");
+  EXPECT_EQ(runner.result().outcomes.back().outcome, Outcome::step_limit);
   EXPECT_EQ(runner.result().outcomes.back().steps, 3000);
   EXPECT_GT(IsotropicStage{}.max_steps, 100'000'000);  // the default is generous
 }
@@ -309,7 +296,7 @@ TEST(Shear, KeepsTheVolumeAndTheBPathExactly) {
       PeriodicCell(r.specimens[0].state.reference_lengths, r.specimens[0].state.strain).volume();
   JobRunner runner(job, r.specimens[0].state);
   runner.run_to_end();
-  EXPECT_EQ(runner.result().outcomes[0].outcome, "maximum_strain");
+  EXPECT_EQ(runner.result().outcomes[0].outcome, Outcome::maximum_strain);
   const PeriodicCell& cell = runner.simulation()->cell();
   EXPECT_NEAR(cell.volume() / volume_before - 1.0, 0.0, 1e-12);
   const Eigen::Vector3d d = cell.strain() - r.specimens[0].state.strain;
@@ -397,7 +384,7 @@ TEST(Relax, ViscousAndFireRelaxationsOfAnInsertionEndWithoutOverlapsAndFireAtRes
     JobRunner runner(job);
     runner.run_to_end();
     const StageOutcome& end = runner.result().outcomes.back();
-    EXPECT_EQ(end.outcome, "unjammed") << static_cast<int>(method);
+    EXPECT_EQ(end.outcome, Outcome::unjammed) << static_cast<int>(method);
     EXPECT_LT(end.steps, 200000) << static_cast<int>(method);
     EXPECT_LT(runner.result().rows.back().pressure, 1e-6) << static_cast<int>(method);
     if (method == RelaxMethod::fire) {
@@ -415,7 +402,7 @@ TEST(Relax, ADenseFrictionalInsertionEndsJammedWhileItsOverlapsStayLarge) {
   relax.large_overlap = 1e-3;
   const JobResult result = relaxed_insertion(0.64, 5, relax);
   const StageOutcome& end = result.outcomes.back();
-  EXPECT_EQ(end.outcome, "jammed");
+  EXPECT_EQ(end.outcome, Outcome::jammed);
   EXPECT_LT(end.steps, 400000);
   const Row& last = result.rows.back();
   EXPECT_LT(last.unbalanced_force_ratio, relax.force_ratio);
@@ -438,8 +425,8 @@ TEST(Relax, AnExpandedPackingWhose4CoreHasCollapsedEndsJammed) {
   JobRunner runner(job);
   runner.run_to_end();
   const StageOutcome& end = runner.result().outcomes.back();
-  EXPECT_EQ(end.stage, "isotropic_relax");
-  EXPECT_EQ(end.outcome, "jammed");
+  EXPECT_EQ(end.stage, StageKind::isotropic_relax);
+  EXPECT_EQ(end.outcome, Outcome::jammed);
   EXPECT_LT(end.steps, 400000);
   const Row& last = runner.result().rows.back();
   EXPECT_EQ(last.non_rattler_coordination, 0.0);  // the case this test is about
@@ -458,7 +445,7 @@ TEST(Relax, LocalDampingRelaxesADenseFrictionalInsertionToTheSameForceBalance) {
   };
   const JobResult local = relaxed(RelaxMethod::local);
   const JobResult dynamic = relaxed(RelaxMethod::dynamic);
-  EXPECT_EQ(local.outcomes.back().outcome, "jammed");
+  EXPECT_EQ(local.outcomes.back().outcome, Outcome::jammed);
   EXPECT_LT(local.rows.back().unbalanced_force_ratio, 1e-5);
   // Measured: p' = 0.0376 after 2000 steps against the dynamic 0.0320 after 5000. Grains stopped
   // sooner rearrange less; the same order of pressure is what is asserted.

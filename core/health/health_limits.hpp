@@ -1,25 +1,11 @@
 #pragma once
 /// @file
-/// Detection of a numerical blow-up: the run stops with a reason instead of producing numbers.
+/// The limits of a simulation's blow-up checks and what the checks carry from one to the next:
+/// plain records, saved with every state.
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 
 namespace jam::core {
-
-/// Raised when a run has become numerically meaningless.
-class NumericalBlowUp : public std::runtime_error {
- public:
-  NumericalBlowUp(const std::string& reason, std::int64_t step)
-      : std::runtime_error("numerical blow-up at step " + std::to_string(step) + ": " + reason),
-        step_(step) {}
-  /// Step at which it was detected.
-  std::int64_t step() const { return step_; }
-
- private:
-  std::int64_t step_;
-};
 
 /// Limits checked every health_interval steps (and on every observed step).
 struct HealthLimits {
@@ -37,6 +23,15 @@ struct HealthLimits {
   std::int64_t energy_growth_checks = 3;
   /// Energy multiplied by more than this between two checks without load stops the run at once.
   double energy_jump = 10.0;
+};
+
+/// What the checks carry from one to the next.
+struct HealthHistory {
+  double reference_energy = 0.0;  ///< kinetic + elastic energy at the last check [J]
+  bool has_reference_energy = false;
+  bool loaded_since_check = false;  ///< work may have been done on the grains since that check
+  std::int64_t steps_since_check = 0;
+  std::int64_t growing_checks = 0;  ///< consecutive checks at which energy grew without load
 };
 
 }  // namespace jam::core
