@@ -1,7 +1,7 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
 # run/interrupts.cpp (signals to a stop request, no MPI) serves jamjob as well as the campaign.
-add_library(jam_job job/job_json.cpp job/json_file.cpp job/starting_specimen.cpp
-            plan/content_hash.cpp run/interrupts.cpp)
+add_library(jam_job job/json_fields.cpp job/job_json.cpp job/json_file.cpp job/starting_specimen.cpp
+            plan/content_hash.cpp plan/job_role.cpp run/interrupts.cpp)
 add_library(jam::job ALIAS jam_job)
 target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)

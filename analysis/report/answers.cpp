@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "envelope/stress_ratio.hpp"
+#include "report/paper_values.hpp"
 
 namespace jam::analysis {
 
@@ -95,8 +96,8 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
   std::vector<Answer> answers;
   answers.push_back(whole("phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
                           std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau"));
-  answers.push_back(jamming_density_at(a, "phi_j_0.5233", 0.5233));
-  answers.push_back(jamming_density_at(a, "phi_j_0.5762", 0.5762));
+  answers.push_back(jamming_density_at(a, "phi_j_0.5233", paper::reference_compressions[0].phi_0));
+  answers.push_back(jamming_density_at(a, "phi_j_0.5762", paper::reference_compressions[1].phi_0));
   answers.push_back(
       whole("friction_angle_deg", a.friction_angle.degrees, a.friction_angle.standard_error,
             "Mohr-Coulomb over " + std::to_string(a.mohr_coulomb.points) + " critical states"));

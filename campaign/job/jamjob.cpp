@@ -24,19 +24,19 @@ namespace {
 
 void write_rows(const std::filesystem::path& path, const std::vector<jam::core::Row>& rows) {
   std::ofstream out(path);
-  out << "step,time,strain_1,strain_2,strain_3,solid_fraction,stress_xx,stress_yy,stress_zz,"
-         "stress_xy,stress_xz,stress_yz,p,q,z,z4,rattler_fraction,kinetic_energy,"
-         "unbalanced_force_ratio,friction,stage\n";
-  out << std::setprecision(17);
+  const char* separator = "";
+  jam::core::visit_row_columns([&](const jam::core::RowColumn& c, auto) {
+    out << separator << c.name;
+    separator = ",";
+  });
+  out << '\n' << std::setprecision(17);
   for (const auto& r : rows) {
-    out << r.step << ',' << r.time << ',' << r.strain[0] << ',' << r.strain[1] << ',' << r.strain[2]
-        << ',' << r.solid_fraction;
-    for (double s : r.stress) {
-      out << ',' << s;
-    }
-    out << ',' << r.pressure << ',' << r.deviatoric << ',' << r.coordination << ','
-        << r.non_rattler_coordination << ',' << r.rattler_fraction << ',' << r.kinetic_energy << ','
-        << r.unbalanced_force_ratio << ',' << r.friction << ',' << r.stage << '\n';
+    separator = "";
+    jam::core::visit_row_columns([&](const jam::core::RowColumn&, auto field) {
+      out << separator << field(r);
+      separator = ",";
+    });
+    out << '\n';
   }
 }
 
@@ -48,7 +48,7 @@ std::string file_hash(const std::string& path) {
 }
 
 // The JSON name of a stage, in the order of core::Stage's alternatives.
-const char* stage_name(const jam::core::Stage& stage) {
+const char* stage_json_name(const jam::core::Stage& stage) {
   static constexpr const char* names[] = {"insert",    "relax", "set_friction",
                                           "isotropic", "shear", "save"};
   static_assert(std::size(names) == std::variant_size_v<jam::core::Stage>);
@@ -61,7 +61,7 @@ void print_progress(const jam::core::Job& job, const jam::core::JobRunner& runne
   const std::size_t stage = std::min(result.outcomes.size(), job.stages.size() - 1);
   char line[256];
   std::snprintf(line, sizeof line, "jamjob: stage %zu of %zu (%s), %lld steps done in %.0f s",
-                stage + 1, job.stages.size(), stage_name(job.stages[stage]),
+                stage + 1, job.stages.size(), stage_json_name(job.stages[stage]),
                 static_cast<long long>(runner.simulation() ? runner.simulation()->step_count() : 0),
                 seconds);
   std::cout << line;
@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
       since_checkpoint += (runner->simulation() ? runner->simulation()->step_count() : 0) - before;
       for (; stages_reported < runner->result().outcomes.size(); ++stages_reported) {
         const auto& o = runner->result().outcomes[stages_reported];
-        std::cout << "jamjob: stage " << stages_reported + 1 << " (" << o.stage << ") " << o.outcome
+        std::cout << "jamjob: stage " << stages_reported + 1 << " (" << jam::core::stage_name(o.stage)
+                  << ") " << jam::core::outcome_name(o.outcome)
                   << " after " << o.steps << " steps" << std::endl;
       }
       if (!finished && jam::campaign::interrupt_requested()) {
@@ -217,7 +218,9 @@ int main(int argc, char** argv) {
   const jam::core::JobResult& result = runner->result();
   summary["steps"] = result.steps;
   for (const auto& o : result.outcomes) {
-    summary["stages"].push_back({{"stage", o.stage}, {"outcome", o.outcome}, {"steps", o.steps}});
+    summary["stages"].push_back({{"stage", jam::core::stage_name(o.stage)},
+                                 {"outcome", jam::core::outcome_name(o.outcome)},
+                                 {"steps", o.steps}});
   }
   if (!result.rows.empty()) {
     summary["final"] = {{"solid_fraction", result.rows.back().solid_fraction},

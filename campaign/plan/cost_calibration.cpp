@@ -49,9 +49,10 @@ void loaded_stages(const CampaignPlan& plan, const MeasuredJob& m, Visit&& visit
       friction = r->friction;
     }
     const auto* iso = std::get_if<core::IsotropicStage>(&stage);
-    if (iso && iso->target_pressure > 0.0 && m.outcomes[next].outcome == "target_pressure") {
-      const std::string after =
-          iso->relax_after && next + 1 < m.outcomes.size() ? m.outcomes[next + 1].outcome : "";
+    if (iso && iso->target_pressure > 0.0 && m.outcomes[next].outcome == core::Outcome::target_pressure) {
+      const std::string after = iso->relax_after && next + 1 < m.outcomes.size()
+                                    ? core::outcome_name(m.outcomes[next + 1].outcome)
+                                    : "";
       visit(*iso, friction, m.stage_phi[i], after);
     }
     next += relaxes_after(stage) ? 2 : 1;
