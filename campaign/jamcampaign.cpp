@@ -90,8 +90,10 @@ int plan_and_run(Request& r, int rank, int ranks) {
   try {
     plan = jam::campaign::read_campaign_file(r.campaign_path);
     if (!r.calibration_store.empty()) {
+      // Its table on stderr under --format json, so that stdout stays one JSON object.
+      std::ostream& table = r.format == "json" ? std::cerr : std::cout;
       model = jam::campaign::calibrate_cost_model(r.calibration_store,
-                                                  rank == 0 ? &std::cout : nullptr);
+                                                  rank == 0 ? &table : nullptr);
     }
     if (r.options.store_path.empty()) {
       r.options.store_path = plan.name + ".h5";

@@ -46,4 +46,10 @@ grep -q "complete" status.log || fail "a complete campaign not reported complete
 grep -q "5 done, 0 running, 0 failed, 0 remaining of 5 jobs" status.log || fail "wrong counts: $(cat status.log)"
 "$bin/jamcampaign" --status nowhere.h5 > missing.log 2>&1; code=$?
 [ "$code" -eq 2 ] || fail "--status of no store gave status $code, not 2"
+# The plan refitted from the finished store: with --format json stdout is one JSON object.
+"$bin/jamcampaign" "$campaign" --dry-run --calibrate store.h5 --format json > plan.json \
+  2> calibration.log || fail "--calibrate failed: $(cat calibration.log)"
+/usr/bin/python3 -c 'import json, sys; assert json.load(open(sys.argv[1]))["core_hours"] > 0' \
+  plan.json || fail "--calibrate --format json is not one JSON object: $(head -3 plan.json)"
+grep -q "measured" calibration.log || fail "no calibration table on stderr: $(cat calibration.log)"
 echo "ok: a resumed job counts its earlier run ($earlier s, then $total s in all); complete store reported"
