@@ -9,12 +9,15 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+fail() { [ -n "${first:-}" ] && kill -CONT "$first" 2>/dev/null; echo "FAIL: $*"; exit 1; }
 mkdir sub other
 "$jamcampaign" "$campaign" --store sub/real.h5 > first.log 2>&1 &
 first=$!
 for wait in $(seq 1 200); do [ -e sub/real.h5 ] && break; sleep 0.05; done
 [ -e sub/real.h5 ] || fail "the first run made no store"
+# Held still (its lock held with it) while the other spellings try the store: a first run that
+# ends in between would let a second one find the campaign complete and prove nothing.
+kill -STOP "$first"
 ln -s sub/real.h5 link.h5
 ln -s ../sub other/folder-link
 for spelling in link.h5 other/../sub/real.h5 ./sub/./real.h5 other/folder-link/real.h5; do
@@ -23,6 +26,7 @@ for spelling in link.h5 other/../sub/real.h5 ./sub/./real.h5 other/folder-link/r
   [ "$status" -eq 4 ] || fail "--store $spelling beside a running campaign gave status $status, not 4: $(tail -3 second.log)"
   grep -q "another jamcampaign is running" second.log || fail "no message about the busy store for $spelling"
 done
+kill -CONT "$first"
 wait "$first" || fail "the first run failed: $(tail -5 first.log)"
 [ -L link.h5 ] || fail "the symbolic link was replaced"
 [ -e sub/real.h5.jobs ] && fail "job files left after a complete campaign"
