@@ -64,8 +64,7 @@ void describe_command_line(CLI::App& app, Request& r) {
                  "wall time between a running job's checkpoints [s]")
       ->check(finite_positive)
       ->capture_default_str();
-  app.add_option("--status-seconds", r.options.status_seconds,
-                 "wall time between status lines [s]")
+  app.add_option("--status-seconds", r.options.status_seconds, "wall time between status lines [s]")
       ->check(finite_positive)
       ->capture_default_str();
 }
@@ -92,8 +91,8 @@ int plan_and_run(Request& r, int rank, int ranks) {
     if (!r.calibration_store.empty()) {
       // Its table on stderr under --format json, so that stdout stays one JSON object.
       std::ostream& table = r.format == "json" ? std::cerr : std::cout;
-      model = jam::campaign::calibrate_cost_model(r.calibration_store,
-                                                  rank == 0 ? &table : nullptr);
+      model =
+          jam::campaign::calibrate_cost_model(r.calibration_store, rank == 0 ? &table : nullptr);
     }
     if (r.options.store_path.empty()) {
       r.options.store_path = plan.name + ".h5";
@@ -107,8 +106,8 @@ int plan_and_run(Request& r, int rank, int ranks) {
     }
     return ExitStatus::bad_input;
   }
-  const jam::campaign::PlanRequest planning{r.planned_ranks > 0 ? r.planned_ranks : ranks,
-                                            r.cores, r.options.store_path, r.campaign_path};
+  const jam::campaign::PlanRequest planning{r.planned_ranks > 0 ? r.planned_ranks : ranks, r.cores,
+                                            r.options.store_path, r.campaign_path};
   if (rank == 0) {
     const auto estimate = jam::campaign::estimate_plan(plan, model, planning);
     if (r.format == "json") {
@@ -175,9 +174,9 @@ int main(int argc, char** argv) {
     return finish(jam::cli::usage_error);
   }
   if (!request.status_store.empty()) {
-    return finish(rank == 0 ? jam::campaign::print_store_status(std::cout, std::cerr,
-                                                                request.status_store)
-                            : ExitStatus::complete);
+    return finish(
+        rank == 0 ? jam::campaign::print_store_status(std::cout, std::cerr, request.status_store)
+                  : ExitStatus::complete);
   }
   return finish(plan_and_run(request, rank, ranks));
 }

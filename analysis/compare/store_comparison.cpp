@@ -1,7 +1,7 @@
 #include "compare/store_comparison.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -137,8 +137,7 @@ void add_notes(Comparison& c, const std::vector<AnalysedStore>& stores) {
       }
       c.notes.push_back("cost: counted over the sets every store has (" +
                         (common.empty() ? std::string("none") : common) + "); " +
-                        s.analysis.store_path + " also has " + others +
-                        ", whose cost is left out");
+                        s.analysis.store_path + " also has " + others + ", whose cost is left out");
     }
   }
   for (std::size_t s = 0; s < stores.size(); ++s) {

@@ -75,10 +75,10 @@ struct ComparedStore {
 
 /// The whole comparison.
 struct Comparison {
-  std::optional<double> throughput;   ///< particle-steps per second of one core, when given
-  std::vector<ComparedStore> stores;  ///< the reference first
-  std::vector<std::string> cost_sets; ///< the sets the costs are counted over, sorted
-  std::vector<std::string> notes;     ///< the cost basis and anything that weakens a comparison
+  std::optional<double> throughput;    ///< particle-steps per second of one core, when given
+  std::vector<ComparedStore> stores;   ///< the reference first
+  std::vector<std::string> cost_sets;  ///< the sets the costs are counted over, sorted
+  std::vector<std::string> notes;      ///< the cost basis and anything that weakens a comparison
 };
 
 /// Compares stores[1..] with stores[0], the reference. Throws std::invalid_argument with fewer

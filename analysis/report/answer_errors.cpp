@@ -42,7 +42,8 @@ nlohmann::json answers_json(const CampaignAnalysis& a) {
                     {"detail", answer.detail}});
   }
   const std::string& source = a.systematic_errors.source;
-  return {{"systematic_errors_source", source.empty() ? nlohmann::json(nullptr) : nlohmann::json(source)},
+  return {{"systematic_errors_source",
+           source.empty() ? nlohmann::json(nullptr) : nlohmann::json(source)},
           {"list", list}};
 }
 
@@ -65,8 +66,8 @@ std::string answers_markdown(const CampaignAnalysis& a) {
        << (std::isfinite(answer.systematic_uncertainty)
                ? " ± " + shown(answer.systematic_uncertainty)
                : std::string())
-       << " | "
-       << (answer.systematic_basis.empty() ? "not stated" : answer.systematic_basis) << " |\n";
+       << " | " << (answer.systematic_basis.empty() ? "not stated" : answer.systematic_basis)
+       << " |\n";
   }
   md << "\n";
   return md.str();

@@ -104,9 +104,8 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
   answers.push_back(stress_ratio_at(a, "M_b0", 0.0));
   answers.push_back(stress_ratio_at(a, "M_b0.5", 0.5));
   answers.push_back(stress_ratio_at(a, "M_b1", 1.0));
-  answers.push_back(
-      whole("csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
-            std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states"));
+  answers.push_back(whole("csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
+                          std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states"));
   std::size_t liquefied = 0;
   for (const auto& s : a.critical_states) {
     liquefied += s.liquefied;

@@ -68,10 +68,17 @@ std::string terminal(const std::string& name, int width, int height) {
   const std::string pixels = std::to_string(width) + "," + std::to_string(height);
   const std::string inches = written(width / 100.0) + "," + written(height / 100.0);
   return "if (!exists('format')) format = 'png'\n"
-         "if (format eq 'png') { set terminal pngcairo size " + pixels + " font 'Sans,12' }\n"
-         "if (format eq 'pdf') { set terminal pdfcairo size " + inches + " font 'Sans,12' }\n"
-         "if (format eq 'svg') { set terminal svg size " + pixels + " font 'Sans,12' }\n"
-         "set output '" + name + ".'.format\n";
+         "if (format eq 'png') { set terminal pngcairo size " +
+         pixels +
+         " font 'Sans,12' }\n"
+         "if (format eq 'pdf') { set terminal pdfcairo size " +
+         inches +
+         " font 'Sans,12' }\n"
+         "if (format eq 'svg') { set terminal svg size " +
+         pixels +
+         " font 'Sans,12' }\n"
+         "set output '" +
+         name + ".'.format\n";
 }
 
 bool gnuplot_available() {
@@ -412,10 +419,10 @@ std::vector<std::string> run_gnuplot(const Figures& f) {
     bool drawn = true;
     fs::remove(f.dir / (name + ".log"));
     for (const char* format : formats) {
-      const std::string command = "cd '" + f.dir.string() + "' && gnuplot -e \"format='" +
-                                  format + "'\" '" + name + ".gp' >> '" + name + ".log' 2>&1";
-      drawn = drawn && std::system(command.c_str()) == 0 &&
-              fs::exists(f.dir / (name + "." + format));
+      const std::string command = "cd '" + f.dir.string() + "' && gnuplot -e \"format='" + format +
+                                  "'\" '" + name + ".gp' >> '" + name + ".log' 2>&1";
+      drawn =
+          drawn && std::system(command.c_str()) == 0 && fs::exists(f.dir / (name + "." + format));
     }
     if (drawn) {
       produced.push_back("figures/" + name + ".png");

@@ -183,8 +183,8 @@ int main(int argc, char** argv) {
       since_checkpoint += (runner->simulation() ? runner->simulation()->step_count() : 0) - before;
       for (; stages_reported < runner->result().outcomes.size(); ++stages_reported) {
         const auto& o = runner->result().outcomes[stages_reported];
-        std::cout << "jamjob: stage " << stages_reported + 1 << " (" << jam::core::stage_name(o.stage)
-                  << ") " << jam::core::outcome_name(o.outcome)
+        std::cout << "jamjob: stage " << stages_reported + 1 << " ("
+                  << jam::core::stage_name(o.stage) << ") " << jam::core::outcome_name(o.outcome)
                   << " after " << o.steps << " steps" << std::endl;
       }
       if (!finished && jam::campaign::interrupt_requested()) {

@@ -14,8 +14,8 @@
 #include "job/json_fields.hpp"
 #include "job/json_file.hpp"
 #include "plan/content_hash.hpp"
-#include "plan/systematic_errors.hpp"
 #include "plan/cost_estimate.hpp"
+#include "plan/systematic_errors.hpp"
 
 namespace jam::campaign {
 

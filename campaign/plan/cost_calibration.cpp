@@ -49,7 +49,8 @@ void loaded_stages(const CampaignPlan& plan, const MeasuredJob& m, Visit&& visit
       friction = r->friction;
     }
     const auto* iso = std::get_if<core::IsotropicStage>(&stage);
-    if (iso && iso->target_pressure > 0.0 && m.outcomes[next].outcome == core::Outcome::target_pressure) {
+    if (iso && iso->target_pressure > 0.0 &&
+        m.outcomes[next].outcome == core::Outcome::target_pressure) {
       const std::string after = iso->relax_after && next + 1 < m.outcomes.size()
                                     ? core::outcome_name(m.outcomes[next + 1].outcome)
                                     : "";
@@ -67,18 +68,20 @@ void fit_loading(const CampaignPlan& plan, const std::vector<MeasuredJob>& measu
   double products = 0.0, squares = 0.0;
   double highest_unjammed = 0.0, lowest_held = std::numeric_limits<double>::infinity();
   for (const MeasuredJob& m : measured) {
-    loaded_stages(plan, m, [&](const core::IsotropicStage& iso, double friction,
-                               std::pair<double, double> phi, const std::string& after) {
-      const double jamming = jamming_solid_fraction(friction, model);
-      const double base = iso.strain_rate > 0.0 ? std::max(phi.first, jamming) : jamming;
-      products += (phi.second - base) * std::sqrt(iso.target_pressure);
-      squares += iso.target_pressure;
-      if (after == "jammed") {
-        lowest_held = std::min(lowest_held, iso.target_pressure);
-      } else if (!after.empty()) {
-        highest_unjammed = std::max(highest_unjammed, iso.target_pressure);
-      }
-    });
+    loaded_stages(plan, m,
+                  [&](const core::IsotropicStage& iso, double friction,
+                      std::pair<double, double> phi, const std::string& after) {
+                    const double jamming = jamming_solid_fraction(friction, model);
+                    const double base =
+                        iso.strain_rate > 0.0 ? std::max(phi.first, jamming) : jamming;
+                    products += (phi.second - base) * std::sqrt(iso.target_pressure);
+                    squares += iso.target_pressure;
+                    if (after == "jammed") {
+                      lowest_held = std::min(lowest_held, iso.target_pressure);
+                    } else if (!after.empty()) {
+                      highest_unjammed = std::max(highest_unjammed, iso.target_pressure);
+                    }
+                  });
   }
   if (squares > 0.0) {
     model.compression_stiffness = std::max(products / squares, 0.0);
@@ -153,24 +156,25 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
                const CostModel& prior, const CostModel& model) {
   out << "cost model refitted from " << path << " (campaign " << plan.name << "):\n"
       << formatted("  %-14s %7s %14s %14s\n", "stage kind", "stages", "measured steps",
-                "expected (path)");
+                   "expected (path)");
   for (const auto& [kind, fit] : fits) {
     out << formatted("  %-14s %7zu %14.4g %14.4g\n", stage_kind_name(kind), fit.stages,
-                  fit.measured / static_cast<double>(fit.stages),
-                  fit.expected / static_cast<double>(fit.stages));
+                     fit.measured / static_cast<double>(fit.stages),
+                     fit.expected / static_cast<double>(fit.stages));
   }
-  out << formatted("  fitted: relax_balance_steps %.4g, relax_gas_fraction %.3g, compression_factor "
-                "%.3g, expansion_factor %.3g, shear_factor %.3g, compression_stiffness %.3g, "
-                "relax_holds_above_pressure %.3g\n",
-                model.relax_balance_steps, model.relax_gas_fraction, model.compression_factor,
-                model.expansion_factor, model.shear_factor, model.compression_stiffness,
-                model.relax_holds_above_pressure);
+  out << formatted(
+      "  fitted: relax_balance_steps %.4g, relax_gas_fraction %.3g, compression_factor "
+      "%.3g, expansion_factor %.3g, shear_factor %.3g, compression_stiffness %.3g, "
+      "relax_holds_above_pressure %.3g\n",
+      model.relax_balance_steps, model.relax_gas_fraction, model.compression_factor,
+      model.expansion_factor, model.shear_factor, model.compression_stiffness,
+      model.relax_holds_above_pressure);
   out << formatted("  throughput %.3g particle-steps/s per worker (assumed before: %.3g)\n",
-                model.particle_steps_per_second, prior.particle_steps_per_second);
+                   model.particle_steps_per_second, prior.particle_steps_per_second);
   const PlanEstimate before = estimate_plan(plan, prior, {});
   const PlanEstimate after = estimate_plan(plan, model, {});
-  out << formatted("  %-22s %14s %14s %7s %14s %7s\n", "set (done jobs)", "measured", "model before",
-                "ratio", "model after", "ratio");
+  out << formatted("  %-22s %14s %14s %7s %14s %7s\n", "set (done jobs)", "measured",
+                   "model before", "ratio", "model after", "ratio");
   double total[3] = {0.0, 0.0, 0.0};
   for (const JobSet& set : plan.sets) {
     double sums[3] = {0.0, 0.0, 0.0};
@@ -189,11 +193,11 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
     }
     if (sums[0] > 0.0) {
       out << formatted("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f\n", set.name.c_str(), sums[0],
-                    sums[1], sums[1] / sums[0], sums[2], sums[2] / sums[0]);
+                       sums[1], sums[1] / sums[0], sums[2], sums[2] / sums[0]);
     }
   }
   out << formatted("  %-22s %14.4g %14.4g %7.2f %14.4g %7.2f  particle-steps\n", "all", total[0],
-                total[1], total[1] / total[0], total[2], total[2] / total[0]);
+                   total[1], total[1] / total[0], total[2], total[2] / total[0]);
 }
 
 }  // namespace

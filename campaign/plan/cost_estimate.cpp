@@ -97,8 +97,9 @@ CostModel calibrated_cost_model() {
   return model;
 }
 
-void walk_stages(const core::Job& job, double phi, const CostModel& model,
-                 const std::function<void(std::size_t, const StageLength&, double, double)>& visit) {
+void walk_stages(
+    const core::Job& job, double phi, const CostModel& model,
+    const std::function<void(std::size_t, const StageLength&, double, double)>& visit) {
   const double dt = planned_time_step(job);
   PackingState state;
   state.friction = job.material.friction;
@@ -135,8 +136,7 @@ void walk_stages(const core::Job& job, double phi, const CostModel& model,
       if (iso->relax_after) {
         core::RelaxStage after = iso->relax;
         after.friction = state.friction;  // it relaxes at the current friction
-        std::tie(length.relax_after, length.relax_after_steps) =
-            relaxation(after, state, model);
+        std::tie(length.relax_after, length.relax_after_steps) = relaxation(after, state, model);
         length.steps += length.relax_after_steps;
       }
     } else if (const auto* shear = std::get_if<core::ShearStage>(&stage)) {
@@ -168,8 +168,9 @@ double planned_time_step(const core::Job& job) {
 
 double estimated_steps(const core::Job& job, double start_solid_fraction, const CostModel& model) {
   double total = 0.0;
-  walk_stages(job, start_solid_fraction, model,
-              [&](std::size_t, const StageLength& length, double, double) { total += length.steps; });
+  walk_stages(
+      job, start_solid_fraction, model,
+      [&](std::size_t, const StageLength& length, double, double) { total += length.steps; });
   return total;
 }
 

@@ -33,8 +33,10 @@ TEST(AnswerErrors, BothErrorsBasisAndSourceInJsonAndMarkdown) {
   EXPECT_EQ(first["systematic_basis"], "compression at 10/s instead of 1/s");
   EXPECT_TRUE(j["list"][3]["systematic_error"].is_null());  // the friction angle: none stated
   const std::string md = answers_markdown(a);
-  EXPECT_NE(md.find("| phi_jm | 0.5746 | ± 0.0019 | -0.003 ± 0.002 | compression at 10/s instead of 1/s |"),
-            std::string::npos)
+  EXPECT_NE(
+      md.find(
+          "| phi_jm | 0.5746 | ± 0.0019 | -0.003 ± 0.002 | compression at 10/s instead of 1/s |"),
+      std::string::npos)
       << md;
   EXPECT_NE(md.find("from docs/studies/accuracy-cost.md"), std::string::npos);
 }
