@@ -74,6 +74,80 @@ void print_progress(const jam::core::Job& job, const jam::core::JobRunner& runne
   std::cout << std::endl;
 }
 
+// What jamjob runs, once everything that can be refused has been.
+struct Prepared {
+  jam::core::Job job;
+  std::optional<jam::core::JobRunner> runner;
+  nlohmann::json summary;
+  std::string identity;  // the job's: its JSON and the specimen it starts from
+};
+
+// Reads and checks the job, its start and its checkpoint; throws for anything refused, before
+// anything is written.
+Prepared prepare(const std::string& job_path, const std::string& start_path,
+                 const std::string& out_dir, const std::string& checkpoint_path) {
+  Prepared p;
+  jam::core::Job& job = p.job;
+  std::optional<jam::core::JobRunner>& runner = p.runner;
+  nlohmann::json& summary = p.summary;
+  std::string& identity = p.identity;
+  std::optional<jam::core::State> start;
+  if (out_dir.empty()) {
+    throw std::invalid_argument("--out: expected a folder (an empty path names none)");
+  }
+  if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
+    throw std::invalid_argument("--out " + out_dir + ": expected a folder, not a file");
+  }
+  const nlohmann::json description = jam::campaign::read_job_description(job_path);
+  job = jam::campaign::parse_job(description, job_path);
+  if (!start_path.empty()) {
+    start = jam::campaign::read_starting_specimen(start_path, job);
+  }
+  identity = jam::campaign::content_hash(nlohmann::json{
+      {"job", description}, {"start", start_path.empty() ? "" : file_hash(start_path)}}
+                                             .dump());
+  runner.emplace(job, start);  // refuses a stage list that cannot run
+  if (std::filesystem::exists(checkpoint_path)) {
+    jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);
+    if (!state.job_identity.empty() && state.job_identity != identity) {
+      throw std::invalid_argument(checkpoint_path + ": the checkpoint of another job (job " +
+                                  state.job_identity + ", not " + identity + " of " + job_path +
+                                  (start_path.empty() ? "" : " from " + start_path) +
+                                  "); give another --checkpoint");
+    }
+    runner.emplace(job, state);
+    summary["resumed_from"] = checkpoint_path;
+    std::cout << "jamjob: resumed from " << checkpoint_path << std::endl;
+  }
+  return p;
+}
+
+// Writes rows.csv, the saved specimens and summary.json into out_dir, and the summary to stdout.
+void write_outputs(const std::string& out_dir, const jam::core::JobRunner& runner,
+                   nlohmann::json& summary) {
+  std::filesystem::create_directories(out_dir);
+  const jam::core::JobResult& result = runner.result();
+  summary["steps"] = result.steps;
+  for (const auto& o : result.outcomes) {
+    summary["stages"].push_back({{"stage", jam::core::stage_name(o.stage)},
+                                 {"outcome", jam::core::outcome_name(o.outcome)},
+                                 {"steps", o.steps}});
+  }
+  if (!result.rows.empty()) {
+    summary["final"] = {{"solid_fraction", result.rows.back().solid_fraction},
+                        {"p", result.rows.back().pressure},
+                        {"q", result.rows.back().deviatoric}};
+  }
+  write_rows(std::filesystem::path(out_dir) / "rows.csv", result.rows);
+  for (const auto& specimen : result.specimens) {
+    const auto file = std::filesystem::path(out_dir) / (specimen.name + ".jamstate");
+    jam::core::write_state_file(file.string(), specimen.state);
+    summary["specimens"].push_back(file.string());
+  }
+  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
+  std::cout << summary.dump() << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -115,44 +189,17 @@ int main(int argc, char** argv) {
     checkpoint_path = (std::filesystem::path(out_dir) / "checkpoint.jobstate").string();
   }
 
-  // Everything that can be refused is refused here, before anything is written.
-  jam::core::Job job;
-  std::optional<jam::core::State> start;
-  std::optional<jam::core::JobRunner> runner;
-  nlohmann::json summary;
-  std::string identity;  // the job's: its JSON and the specimen it starts from
+  Prepared prepared;
   try {
-    if (out_dir.empty()) {
-      throw std::invalid_argument("--out: expected a folder (an empty path names none)");
-    }
-    if (std::filesystem::exists(out_dir) && !std::filesystem::is_directory(out_dir)) {
-      throw std::invalid_argument("--out " + out_dir + ": expected a folder, not a file");
-    }
-    const nlohmann::json description = jam::campaign::read_job_description(job_path);
-    job = jam::campaign::parse_job(description, job_path);
-    if (!start_path.empty()) {
-      start = jam::campaign::read_starting_specimen(start_path, job);
-    }
-    identity = jam::campaign::content_hash(nlohmann::json{
-        {"job", description}, {"start", start_path.empty() ? "" : file_hash(start_path)}}
-                                               .dump());
-    runner.emplace(job, start);  // refuses a stage list that cannot run
-    if (std::filesystem::exists(checkpoint_path)) {
-      jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);
-      if (!state.job_identity.empty() && state.job_identity != identity) {
-        throw std::invalid_argument(checkpoint_path + ": the checkpoint of another job (job " +
-                                    state.job_identity + ", not " + identity + " of " + job_path +
-                                    (start_path.empty() ? "" : " from " + start_path) +
-                                    "); give another --checkpoint");
-      }
-      runner.emplace(job, state);
-      summary["resumed_from"] = checkpoint_path;
-      std::cout << "jamjob: resumed from " << checkpoint_path << std::endl;
-    }
+    prepared = prepare(job_path, start_path, out_dir, checkpoint_path);
   } catch (const std::exception& e) {
     std::cerr << "jamjob: " << e.what() << "\n";
     return 2;  // nothing written
   }
+  const jam::core::Job& job = prepared.job;
+  std::optional<jam::core::JobRunner>& runner = prepared.runner;
+  nlohmann::json& summary = prepared.summary;
+  const std::string& identity = prepared.identity;
 
   summary["job"] = job_path;
   const auto begin = std::chrono::steady_clock::now();
@@ -214,26 +261,6 @@ int main(int argc, char** argv) {
   }
   summary["wall_seconds"] = seconds_since(begin);
 
-  std::filesystem::create_directories(out_dir);
-  const jam::core::JobResult& result = runner->result();
-  summary["steps"] = result.steps;
-  for (const auto& o : result.outcomes) {
-    summary["stages"].push_back({{"stage", jam::core::stage_name(o.stage)},
-                                 {"outcome", jam::core::outcome_name(o.outcome)},
-                                 {"steps", o.steps}});
-  }
-  if (!result.rows.empty()) {
-    summary["final"] = {{"solid_fraction", result.rows.back().solid_fraction},
-                        {"p", result.rows.back().pressure},
-                        {"q", result.rows.back().deviatoric}};
-  }
-  write_rows(std::filesystem::path(out_dir) / "rows.csv", result.rows);
-  for (const auto& specimen : result.specimens) {
-    const auto file = std::filesystem::path(out_dir) / (specimen.name + ".jamstate");
-    jam::core::write_state_file(file.string(), specimen.state);
-    summary["specimens"].push_back(file.string());
-  }
-  std::ofstream(std::filesystem::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
-  std::cout << summary.dump() << std::endl;
+  write_outputs(out_dir, *runner, summary);
   return status;
 }
