@@ -3,14 +3,22 @@
 # and the dry-run's estimates beside what the stores measured. Run it on an otherwise idle
 # machine (wall times of a loaded one mean nothing); about 45 minutes for both campaigns.
 # Usage: bench/ranks.sh [CAMPAIGN.json ...]   (default: campaigns/quick.json campaigns/laptop.json)
+# JAM_BIN=DIR takes the binaries from DIR (default build/bin; a copy lets you rebuild meanwhile);
+# JAM_KEEP=DIR keeps the stores and their logs in DIR, which must not exist yet.
 # One JSON line per run: campaign, ranks, wall_seconds, rank0_cpu_seconds, particle_steps, and
 # the dry-run's core_hours and wall_hours for that many ranks; then the ratio of 1 to 2 ranks.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-bin=$top/build/bin
+bin=${JAM_BIN:-$top/build/bin}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${JAM_KEEP:-}" ]; then
+  [ ! -e "$JAM_KEEP" ] || { echo "ranks.sh: JAM_KEEP=$JAM_KEEP exists; name a new folder" >&2; exit 2; }
+  mkdir -p "$JAM_KEEP"
+  work=$(cd "$JAM_KEEP" && pwd)
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 campaigns=("$@")
 [ ${#campaigns[@]} -gt 0 ] || campaigns=("$top/campaigns/quick.json" "$top/campaigns/laptop.json")
 for campaign in "${campaigns[@]}"; do

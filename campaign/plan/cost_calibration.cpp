@@ -33,6 +33,8 @@ struct MeasuredJob {
   double start_phi = 0.0;
   std::vector<core::StageOutcome> outcomes;
   std::vector<std::pair<double, double>> stage_phi;
+  double grains = 0.0, steps = 0.0, wall_seconds = 0.0;
+  double gas_steps = 0.0;  ///< of the relaxations the model classes as a gas's (add_job)
 };
 
 // Each isotropic stage to a target p' that reached it: the target and its solid fractions.
@@ -93,7 +95,7 @@ void fit_loading(const CampaignPlan& plan, const std::vector<MeasuredJob>& measu
 
 // Adds each stage of a done job to its kind's fit. Every stage ends with one outcome (its
 // steps), an isotropic stage with a relaxation after it with two.
-void add_job(const core::Job& job, const MeasuredJob& m, const CostModel& path_model,
+void add_job(const core::Job& job, MeasuredJob& m, const CostModel& path_model,
              std::map<StageKind, KindFit>& fits) {
   const std::vector<core::StageOutcome>& outcomes = m.outcomes;
   std::size_t next = 0;
@@ -103,24 +105,61 @@ void add_job(const core::Job& job, const MeasuredJob& m, const CostModel& path_m
                 if (next + (two ? 2 : 1) > outcomes.size()) {
                   return;
                 }
-                const auto measured = static_cast<double>(outcomes[next++].steps);
-                if (length.kind != StageKind::none) {
-                  KindFit& fit = fits[length.kind];
+                const auto add = [&](StageKind kind, double expected) {
+                  const auto measured = static_cast<double>(outcomes[next++].steps);
+                  if (kind == StageKind::none) {
+                    return;
+                  }
+                  KindFit& fit = fits[kind];
                   fit.measured += measured;
-                  fit.expected += length.steps - length.relax_after_steps;
+                  fit.expected += expected;
                   ++fit.stages;
-                }
+                  m.gas_steps += kind == StageKind::relax_gas ? measured : 0.0;
+                };
+                add(length.kind, length.steps - length.relax_after_steps);
                 if (two) {
-                  KindFit& fit = fits[length.relax_after];
-                  fit.measured += static_cast<double>(outcomes[next++].steps);
-                  fit.expected += length.relax_after_steps;
-                  ++fit.stages;
+                  add(length.relax_after, length.relax_after_steps);
                 }
               });
 }
 
+// The two throughputs that best give each timed job's wall time, t = G/r_gas + P/r_packing
+// (G, P: its particle-steps relaxing a gas and the others), by least squares in 1/r. When the
+// jobs cannot tell the two apart (no gas, no packing, or a fit that is not positive), one
+// throughput for both: all particle-steps over all seconds.
+void fit_throughputs(const std::vector<MeasuredJob>& measured, CostModel& model) {
+  double gg = 0.0, gp = 0.0, pp = 0.0, tg = 0.0, tp = 0.0, steps = 0.0, seconds = 0.0;
+  for (const MeasuredJob& m : measured) {
+    if (m.wall_seconds <= 0.0) {
+      continue;
+    }
+    const double gas = m.grains * m.gas_steps, packing = m.grains * (m.steps - m.gas_steps);
+    gg += gas * gas;
+    gp += gas * packing;
+    pp += packing * packing;
+    tg += m.wall_seconds * gas;
+    tp += m.wall_seconds * packing;
+    steps += gas + packing;
+    seconds += m.wall_seconds;
+  }
+  if (seconds <= 0.0) {
+    return;
+  }
+  const double determinant = gg * pp - gp * gp;
+  if (determinant > 1e-9 * gg * pp) {
+    const double per_gas = (tg * pp - tp * gp) / determinant;
+    const double per_packing = (tp * gg - tg * gp) / determinant;
+    if (per_gas > 0.0 && per_packing > 0.0) {
+      model.gas_particle_steps_per_second = 1.0 / per_gas;
+      model.particle_steps_per_second = 1.0 / per_packing;
+      return;
+    }
+  }
+  model.particle_steps_per_second = model.gas_particle_steps_per_second = steps / seconds;
+}
+
 CostModel fitted(const CostModel& prior, const std::map<StageKind, KindFit>& fits,
-                 double particle_steps, double seconds) {
+                 const std::vector<MeasuredJob>& measured) {
   CostModel model = prior;
   for (const auto& [kind, fit] : fits) {
     const double mean = fit.measured / static_cast<double>(fit.stages);
@@ -145,9 +184,7 @@ CostModel fitted(const CostModel& prior, const std::map<StageKind, KindFit>& fit
         break;
     }
   }
-  if (seconds > 0.0) {
-    model.particle_steps_per_second = particle_steps / seconds;
-  }
+  fit_throughputs(measured, model);
   return model;
 }
 
@@ -169,8 +206,11 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
       model.relax_balance_steps, model.relax_gas_fraction, model.compression_factor,
       model.expansion_factor, model.shear_factor, model.compression_stiffness,
       model.relax_holds_above_pressure);
-  out << formatted("  throughput %.3g particle-steps/s per worker (assumed before: %.3g)\n",
-                   model.particle_steps_per_second, prior.particle_steps_per_second);
+  out << formatted(
+      "  throughput per worker: %.3g particle-steps/s on a packing, %.3g relaxing a gas "
+      "(assumed before: %.3g and %.3g)\n",
+      model.particle_steps_per_second, model.gas_particle_steps_per_second,
+      prior.particle_steps_per_second, prior.gas_particle_steps_per_second);
   const PlanEstimate before = estimate_plan(plan, prior, {});
   const PlanEstimate after = estimate_plan(plan, model, {});
   out << formatted("  %-22s %14s %14s %7s %14s %7s\n", "set (done jobs)", "measured",
@@ -207,7 +247,6 @@ CostModel calibrate_cost_model(const std::string& store_path, std::ostream* repo
   const CampaignPlan plan = plan_campaign(store.campaign(), store_path, false);
   std::vector<MeasuredJob> measured;
   std::vector<double> final_phi(plan.jobs.size(), 0.0);
-  double particle_steps = 0.0, seconds = 0.0;
   for (const StoredJob& stored : store.jobs()) {
     if (stored.status != JobStatus::done || stored.index >= plan.jobs.size()) {
       continue;
@@ -231,11 +270,10 @@ CostModel calibrate_cost_model(const std::string& store_path, std::ostream* repo
         final_phi[job.index] = row.solid_fraction;
       }
     }
+    m.grains = static_cast<double>(stored.grains);
+    m.steps = static_cast<double>(stored.steps);
+    m.wall_seconds = stored.wall_seconds;
     measured.push_back(std::move(m));
-    if (stored.wall_seconds > 0.0) {
-      particle_steps += static_cast<double>(stored.grains) * static_cast<double>(stored.steps);
-      seconds += stored.wall_seconds;
-    }
   }
   const CostModel prior = calibrated_cost_model();
   CostModel path_model = prior;  // loading at its strain path's steps, a gas at its cap
@@ -243,10 +281,10 @@ CostModel calibrate_cost_model(const std::string& store_path, std::ostream* repo
   path_model.compression_factor = path_model.expansion_factor = path_model.shear_factor = 1.0;
   path_model.relax_gas_fraction = 1.0;
   std::map<StageKind, KindFit> fits;
-  for (const MeasuredJob& m : measured) {
+  for (MeasuredJob& m : measured) {
     add_job(plan.jobs[m.job].job, m, path_model, fits);
   }
-  const CostModel model = fitted(path_model, fits, particle_steps, seconds);
+  const CostModel model = fitted(path_model, fits, measured);
   if (report) {
     print_fit(*report, store_path, plan, store, fits, prior, model);
   }

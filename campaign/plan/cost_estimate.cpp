@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "integrate/time_step.hpp"
+#include "protocol/name_table.hpp"
 
 namespace jam::campaign {
 
@@ -61,21 +62,14 @@ std::pair<StageKind, double> relaxation(const core::RelaxStage& relax, PackingSt
 }  // namespace
 
 const char* stage_kind_name(StageKind kind) {
-  switch (kind) {
-    case StageKind::relax_balance:
-      return "relax_balance";
-    case StageKind::relax_gas:
-      return "relax_gas";
-    case StageKind::compression:
-      return "compression";
-    case StageKind::expansion:
-      return "expansion";
-    case StageKind::shear:
-      return "shear";
-    case StageKind::none:
-      break;
-  }
-  return "none";
+  static constexpr core::NameTable<StageKind, 6> names = {
+      {{StageKind::none, "none"},
+       {StageKind::relax_balance, "relax_balance"},
+       {StageKind::relax_gas, "relax_gas"},
+       {StageKind::compression, "compression"},
+       {StageKind::expansion, "expansion"},
+       {StageKind::shear, "shear"}}};
+  return core::name_in(names, kind, "none");
 }
 
 double jamming_solid_fraction(double mu, const CostModel& model) {
@@ -86,15 +80,15 @@ double jamming_solid_fraction(double mu, const CostModel& model) {
 }
 
 CostModel calibrated_cost_model() {
-  CostModel model;
-  model.relax_balance_steps = 5333.0;
-  model.relax_gas_fraction = 1.0;
-  model.compression_factor = 1.01;
-  model.expansion_factor = 1.0;
-  model.shear_factor = 1.22;
-  model.compression_stiffness = 0.355;
-  model.relax_holds_above_pressure = 1.24e-3;
-  return model;
+  return {.relax_balance_steps = 5333.0,
+          .relax_gas_fraction = 1.0,
+          .compression_factor = 1.01,
+          .expansion_factor = 1.0,
+          .shear_factor = 1.22,
+          .relax_holds_above_pressure = 1.24e-3,
+          .compression_stiffness = 0.355,
+          .particle_steps_per_second = 2.6e7,
+          .gas_particle_steps_per_second = 6.0e7};
 }
 
 void walk_stages(
@@ -167,11 +161,29 @@ double planned_time_step(const core::Job& job) {
 }
 
 double estimated_steps(const core::Job& job, double start_solid_fraction, const CostModel& model) {
-  double total = 0.0;
-  walk_stages(
-      job, start_solid_fraction, model,
-      [&](std::size_t, const StageLength& length, double, double) { total += length.steps; });
-  return total;
+  return estimated_job_steps(job, start_solid_fraction, model).all;
+}
+
+JobSteps estimated_job_steps(const core::Job& job, double start_solid_fraction,
+                             const CostModel& model) {
+  JobSteps steps;
+  walk_stages(job, start_solid_fraction, model,
+              [&](std::size_t, const StageLength& length, double, double) {
+                steps.all += length.steps;
+                if (length.kind == StageKind::relax_gas) {
+                  steps.gas += length.steps - length.relax_after_steps;
+                }
+                if (length.relax_after == StageKind::relax_gas) {
+                  steps.gas += length.relax_after_steps;
+                }
+              });
+  return steps;
+}
+
+double core_seconds(const JobSteps& steps, std::int64_t grains, const CostModel& model) {
+  const auto n = static_cast<double>(grains);
+  return n * (steps.all - steps.gas) / model.particle_steps_per_second +
+         n * steps.gas / model.gas_particle_steps_per_second;
 }
 
 double estimated_final_solid_fraction(const core::Job& job, double start_solid_fraction,

@@ -17,6 +17,11 @@ namespace jam::campaign {
 /// 1.7e7 to 1.9e7 (docs/performance.md). The lower end, so estimates err on the long side.
 inline constexpr double measured_particle_steps_per_second = 1.7e7;
 
+/// Particle-steps per second of one core relaxing a gas (grains with few contacts, no network):
+/// the quick campaign's compression tests, 500 grains, ran at 4.5e7 to 4.6e7 per worker
+/// (docs/performance.md).
+inline constexpr double measured_gas_particle_steps_per_second = 4.5e7;
+
 /// What a stage is expected to do, as the cost model classes it.
 enum class StageKind {
   none,           ///< no steps: insert, set_friction, save
@@ -51,11 +56,16 @@ struct CostModel {
   /// A compression to a target p' ends at max(φ at its start, frictional_jamming) +
   /// compression_stiffness·√p'.
   double compression_stiffness = 0.35;
-  double particle_steps_per_second = measured_particle_steps_per_second;  ///< of one core
+  /// Of one core: on a packing that carries load (every stage but a gas's relaxation), and
+  /// relaxing a gas.
+  double particle_steps_per_second = measured_particle_steps_per_second;
+  double gas_particle_steps_per_second = measured_gas_particle_steps_per_second;
 };
 
 /// The model fitted to the quick and laptop campaigns (docs/performance.md, "The dry-run's
-/// cost model"); CostModel{} is the unfitted one.
+/// cost model"): the stages' lengths on the quick store, the two throughputs on a laptop store
+/// run on one quiet core (2.66e7 and 6.1e7 particle-steps/s, 2026-12-17); CostModel{} is the
+/// unfitted one.
 CostModel calibrated_cost_model();
 
 /// One stage's expected length: its steps, the strain along its most loaded axis, and its
@@ -89,6 +99,19 @@ double planned_time_step(const core::Job& job);
 /// its own grains).
 double estimated_steps(const core::Job& job, double start_solid_fraction,
                        const CostModel& model = calibrated_cost_model());
+
+/// A job's expected steps, and how many of them relax a gas.
+struct JobSteps {
+  double all = 0.0, gas = 0.0;
+};
+
+/// The same as estimated_steps, with the gas's share.
+JobSteps estimated_job_steps(const core::Job& job, double start_solid_fraction,
+                             const CostModel& model = calibrated_cost_model());
+
+/// [s] of one core for a job of this many grains: its gas steps at the gas's throughput, the
+/// others at the packing's.
+double core_seconds(const JobSteps& steps, std::int64_t grains, const CostModel& model);
 
 /// The solid fraction a job is expected to end at (what a job starting from its specimen
 /// starts at).

@@ -40,9 +40,9 @@ std::string slurm_time(double seconds) {
                   : formatted("%02lld:%02lld:00", hours, rest);
 }
 
-/// A set's estimated particle-steps and its largest specimen.
+/// A set's estimated particle-steps, core-seconds and its largest specimen.
 struct SetCost {
-  double particle_steps = 0.0;
+  double particle_steps = 0.0, core_seconds = 0.0;
   std::int64_t grains = 0;
 };
 
@@ -50,6 +50,7 @@ SetCost set_cost(const CampaignPlan& plan, const PlanEstimate& estimate, const J
   SetCost cost;
   for (const std::size_t k : set.jobs) {
     cost.particle_steps += estimate.job_steps[k] * static_cast<double>(plan.jobs[k].grains);
+    cost.core_seconds += estimate.job_seconds[k];
     cost.grains = std::max(cost.grains, plan.jobs[k].grains);
   }
   return cost;
@@ -66,9 +67,8 @@ void estimate_jobs(const CampaignPlan& plan, PlanEstimate& e) {
       return 0.0;
     }
     if (final_phi[source->job] < 0.0) {
-      final_phi[source->job] =
-          estimated_final_solid_fraction(plan.jobs[source->job].job, start_phi(source->job),
-                                         e.model);
+      final_phi[source->job] = estimated_final_solid_fraction(plan.jobs[source->job].job,
+                                                              start_phi(source->job), e.model);
     }
     return final_phi[source->job];
   };
@@ -77,10 +77,11 @@ void estimate_jobs(const CampaignPlan& plan, PlanEstimate& e) {
   for (std::size_t k = 0; k < n; ++k) {
     const PlannedJob& job = plan.jobs[k];
     const double phi = start_phi(k);
-    e.job_steps[k] = estimated_steps(job.job, phi, e.model);
-    const double particle_steps = e.job_steps[k] * static_cast<double>(job.grains);
-    e.job_seconds[k] = particle_steps / e.model.particle_steps_per_second;
-    e.particle_steps += particle_steps;
+    const JobSteps steps = estimated_job_steps(job.job, phi, e.model);
+    e.job_steps[k] = steps.all;
+    e.job_seconds[k] = core_seconds(steps, job.grains, e.model);
+    e.particle_steps += steps.all * static_cast<double>(job.grains);
+    e.core_seconds += e.job_seconds[k];
     const auto saves = std::count_if(job.job.stages.begin(), job.job.stages.end(), [](auto& s) {
       return std::holds_alternative<core::SaveStage>(s);
     });
@@ -88,10 +89,16 @@ void estimate_jobs(const CampaignPlan& plan, PlanEstimate& e) {
                      store_bytes_per_row * estimated_rows(job.job, phi, e.model) +
                      store_bytes_per_saved_grain * static_cast<double>(saves * job.grains);
   }
-  e.core_seconds = e.particle_steps / e.model.particle_steps_per_second;
 }
 
 }  // namespace
+
+std::vector<double> estimated_job_seconds(const CampaignPlan& plan, const CostModel& model) {
+  PlanEstimate e;
+  e.model = model;
+  estimate_jobs(plan, e);
+  return e.job_seconds;
+}
 
 PlanEstimate estimate_plan(const CampaignPlan& plan, const CostModel& model,
                            const PlanRequest& request) {
@@ -131,8 +138,8 @@ PlanEstimate estimate_plan(const CampaignPlan& plan, const CostModel& model,
   e.sbatch_links = static_cast<int>(std::ceil(needed / longest_allocation_seconds));
   e.sbatch_seconds = std::min(needed, longest_allocation_seconds);
   e.sbatch = formatted("sbatch --ntasks=%d --time=%s slurm/jamcampaign.sbatch %s %s",
-                    e.sbatch_ranks, slurm_time(e.sbatch_seconds).c_str(),
-                    request.campaign_path.c_str(), request.store_path.c_str());
+                       e.sbatch_ranks, slurm_time(e.sbatch_seconds).c_str(),
+                       request.campaign_path.c_str(), request.store_path.c_str());
   if (e.sbatch_links > default_resubmissions) {
     e.sbatch = formatted("JAMCAMPAIGN_MAX_RESUBMITS=%d ", e.sbatch_links) + e.sbatch;
   }
@@ -143,28 +150,30 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanE
                         bool list_jobs) {
   if (list_jobs) {
     out << formatted("%6s  %-20s %5s  %-16s %7s %12s  %s\n", "job", "set", "#", "hash", "N",
-                  "est. steps", "parameters");
+                     "est. steps", "parameters");
     for (const auto& job : plan.jobs) {
       std::string parameters = job.parameters.dump();
       if (job.source) {
         parameters += " from job " + std::to_string(job.source->job) + ":" + job.source->specimen;
       }
       out << formatted("%6zu  %-20s %5zu  %-16s %7lld %12.3g  %s\n", job.index, job.set.c_str(),
-                    job.set_index, job.hash.c_str(), static_cast<long long>(job.grains),
-                    e.job_steps[job.index], parameters.c_str());
+                       job.set_index, job.hash.c_str(), static_cast<long long>(job.grains),
+                       e.job_steps[job.index], parameters.c_str());
     }
   }
-  const double rate = e.model.particle_steps_per_second;
   out << "campaign " << plan.name << " (" << plan.source_file << ", hash " << plan.hash
       << "): " << plan.jobs.size() << " jobs in " << plan.sets.size() << " sets\n";
   for (const auto& set : plan.sets) {
     const SetCost cost = set_cost(plan, e, set);
     out << formatted("  %-20s %5zu jobs, N up to %7lld, %10.3g particle-steps, %s of one core\n",
-                  set.name.c_str(), set.jobs.size(), static_cast<long long>(cost.grains),
-                  cost.particle_steps, readable_duration(cost.particle_steps / rate).c_str());
+                     set.name.c_str(), set.jobs.size(), static_cast<long long>(cost.grains),
+                     cost.particle_steps, readable_duration(cost.core_seconds).c_str());
   }
-  out << formatted("  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s\n",
-                e.particle_steps, e.core_seconds / 3600.0, rate);
+  out << formatted(
+      "  estimate: %.3g particle-steps = %.3g core-hours at %.2g particle-steps/s "
+      "on a packing, %.2g relaxing a gas\n",
+      e.particle_steps, e.core_seconds / 3600.0, e.model.particle_steps_per_second,
+      e.model.gas_particle_steps_per_second);
   if (plan.jobs.empty()) {
     return;
   }
@@ -173,29 +182,30 @@ void print_plan_summary(std::ostream& out, const CampaignPlan& plan, const PlanE
     path += (path.empty() ? "" : " -> ") + std::to_string(k);
   }
   out << "  plan: " << e.shape.ready_at_start << " jobs ready at the start; longest "
-      << describe(plan.jobs[e.shape.longest_job]) << ", " << readable_duration(e.shape.longest_job_seconds)
-      << "; critical path (jobs " << path << ") " << readable_duration(e.shape.critical_path_seconds)
+      << describe(plan.jobs[e.shape.longest_job]) << ", "
+      << readable_duration(e.shape.longest_job_seconds) << "; critical path (jobs " << path << ") "
+      << readable_duration(e.shape.critical_path_seconds)
       << ": no number of ranks finishes sooner\n";
   out << "  wall time (list scheduling, longest ready job first):";
   for (const ScheduleForecast& f : e.by_ranks) {
-    out << " " << f.workers << (f.workers > 1 ? " ranks " : " rank ") << readable_duration(f.wall_seconds)
-        << (&f == &e.by_ranks.back() ? "" : ",");
+    out << " " << f.workers << (f.workers > 1 ? " ranks " : " rank ")
+        << readable_duration(f.wall_seconds) << (&f == &e.by_ranks.back() ? "" : ",");
   }
   out << "; more than " << e.useful_ranks << " ranks would wait idle\n";
   out << formatted("  on %d rank%s: about %s, its workers %.0f %% busy\n", e.on_ranks.workers,
-                e.on_ranks.workers > 1 ? "s" : "", readable_duration(e.on_ranks.wall_seconds).c_str(),
-                100.0 * e.on_ranks.busy_fraction);
+                   e.on_ranks.workers > 1 ? "s" : "",
+                   readable_duration(e.on_ranks.wall_seconds).c_str(),
+                   100.0 * e.on_ranks.busy_fraction);
   out << formatted("  store: about %.3g MB\n", e.store_bytes / 1e6);
-  out << "  sbatch (" << (e.request.cores > 0 ? "at most " + std::to_string(e.request.cores) +
-                                                    " cores"
-                                              : std::string("as many cores as help"))
+  out << "  sbatch ("
+      << (e.request.cores > 0 ? "at most " + std::to_string(e.request.cores) + " cores"
+                              : std::string("as many cores as help"))
       << (e.sbatch_links > 1 ? ", a chain of " + std::to_string(e.sbatch_links) + " allocations"
                              : std::string())
       << "): " << e.sbatch << "\n";
 }
 
 nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e) {
-  const double rate = e.model.particle_steps_per_second;
   nlohmann::json sets = nlohmann::json::array();
   for (const auto& set : plan.sets) {
     const SetCost cost = set_cost(plan, e, set);
@@ -203,7 +213,7 @@ nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e
                     {"jobs", set.jobs.size()},
                     {"largest_grains", cost.grains},
                     {"particle_steps", cost.particle_steps},
-                    {"core_hours", cost.particle_steps / rate / 3600.0}});
+                    {"core_hours", cost.core_seconds / 3600.0}});
   }
   nlohmann::json by_ranks = nlohmann::json::object();
   for (const ScheduleForecast& f : e.by_ranks) {
@@ -216,7 +226,8 @@ nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e
           {"jobs", plan.jobs.size()},
           {"particle_steps", e.particle_steps},
           {"core_hours", e.core_seconds / 3600.0},
-          {"particle_steps_per_second", rate},
+          {"particle_steps_per_second", e.core_seconds > 0.0 ? e.particle_steps / e.core_seconds
+                                                             : e.model.particle_steps_per_second},
           {"jobs_ready_at_start", e.shape.ready_at_start},
           {"longest_job", e.shape.longest_job},
           {"longest_job_hours", e.shape.longest_job_seconds / 3600.0},
@@ -233,7 +244,9 @@ nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e
             {"relax_gas_fraction", m.relax_gas_fraction},
             {"compression_factor", m.compression_factor},
             {"expansion_factor", m.expansion_factor},
-            {"shear_factor", m.shear_factor}}},
+            {"shear_factor", m.shear_factor},
+            {"packing_particle_steps_per_second", m.particle_steps_per_second},
+            {"gas_particle_steps_per_second", m.gas_particle_steps_per_second}}},
           {"basis",
            "job lengths: relaxations by what ends them, loading along its strain path, fitted "
            "to measured campaigns; wall times: the scheduler simulated on the ranks"},

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "plan/cost_estimate.hpp"
+#include "plan/plan_summary.hpp"
 #include "protocol/job_state_file.hpp"
 #include "run/atomic_file.hpp"
 #include "run/set_aside.hpp"
@@ -67,7 +68,8 @@ Master::Master(const CampaignPlan& plan, const RunOptions& options, int workers)
       files_(options.store_path),
       store_(open_store(plan, options.store_path)),
       schedule_(plan, import_job_files()),
-      workers_(workers) {
+      workers_(workers),
+      model_seconds_(estimated_job_seconds(plan, calibrated_cost_model())) {
   for (const auto& job : plan.jobs) {
     if (store_.status(job.index) == JobStatus::failed) {
       note_failure(job.index, store_.failure(job.index));
@@ -77,9 +79,9 @@ Master::Master(const CampaignPlan& plan, const RunOptions& options, int workers)
 }
 
 void Master::announce() {
-  std::cout << "jamcampaign: store " << options_.store_path << ": " << schedule_.done()
-            << " done, " << schedule_.failed() << " failed, " << schedule_.pending()
-            << " to run on " << workers_ << (workers_ > 1 ? " workers" : " worker") << std::endl;
+  std::cout << "jamcampaign: store " << options_.store_path << ": " << schedule_.done() << " done, "
+            << schedule_.failed() << " failed, " << schedule_.pending() << " to run on " << workers_
+            << (workers_ > 1 ? " workers" : " worker") << std::endl;
   publish(true);
 }
 
@@ -131,6 +133,7 @@ void Master::record(int rank, const JobReport& report) {
   if (e.end == ExecutionEnd::done) {
     particle_steps_ += static_cast<double>(job.grains) * static_cast<double>(e.steps);
     busy_seconds_ += e.wall_seconds;
+    model_seconds_done_ += model_seconds_[k];
   }
   schedule_.finish(k, record.status);
   std::snprintf(line, sizeof line, "[%s] %s on rank %d: %.1f s, %lld steps%s, %s",
@@ -210,7 +213,10 @@ Progress Master::progress(bool running) const {
   p.particle_steps_per_second =
       p.throughput_measured ? particle_steps_ / busy_seconds_ : measured_particle_steps_per_second;
   p.remaining_particle_steps = schedule_.remaining_particle_steps();
-  p.seconds_left = p.remaining_particle_steps / p.particle_steps_per_second / workers_;
+  const double measured_over_model = p.throughput_measured && model_seconds_done_ > 0.0
+                                         ? busy_seconds_ / model_seconds_done_
+                                         : 1.0;
+  p.seconds_left = schedule_.remaining(model_seconds_) * measured_over_model / workers_;
   return p;
 }
 
@@ -229,15 +235,7 @@ void Master::publish(bool running) {
 // result file and the store write, or the store was rebuilt); returns every job's status. A
 // store that cannot be written is rebuilt once.
 std::vector<JobStatus> Master::import_job_files() {
-  try {
-    import_once();
-  } catch (const StoreUnwritable&) {
-    throw;
-  } catch (const StoreError& e) {
-    set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
-    store_ = Store(options_.store_path, plan_);
-    import_once();
-  }
+  write_to_store([&] { import_once(); });
   std::vector<JobStatus> status(plan_.jobs.size());
   for (std::size_t k = 0; k < status.size(); ++k) {
     status[k] = store_.status(k);
@@ -286,8 +284,9 @@ void Master::import_once() {
   }
 }
 
-// A write that fails (a store damaged by an earlier kill) rebuilds the store from the job
-// files, which hold every finished job until the campaign is complete, this one included.
+// A write that fails (a store damaged by an earlier kill) sets the store aside and makes it
+// anew from the job files, which hold every finished job until the campaign is complete, this
+// one included.
 template <class Write>
 void Master::write_to_store(Write&& write) {
   try {
@@ -297,7 +296,7 @@ void Master::write_to_store(Write&& write) {
   } catch (const StoreError& e) {
     set_aside_store(options_.store_path, std::string("cannot write the store: ") + e.what());
     store_ = Store(options_.store_path, plan_);
-    import_job_files();
+    import_once();
   }
 }
 
@@ -305,8 +304,9 @@ void Master::record_blocked() {
   for (const auto& blocked : schedule_.take_blocked()) {
     const PlannedJob& job = plan_.jobs[blocked.job];
     files_.write_failure(job.hash, {blocked.reason, 0.0, 0});
-    write_to_store(
-        [&] { store_.write_failed(job, {JobStatus::failed, -1, 0.0, 0, blocked.reason}); });
+    write_to_store([&] {
+      store_.write_failed(job, {JobStatus::failed, -1, 0.0, 0, blocked.reason});
+    });
     note_failure(blocked.job, blocked.reason);
     changed_ = true;
     std::cout << "[failed] " << describe(job) << ": " << blocked.reason << std::endl;

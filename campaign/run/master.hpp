@@ -61,6 +61,10 @@ class Master {
   std::chrono::steady_clock::time_point begin_ = std::chrono::steady_clock::now();
   double started_ = unix_seconds();
   double particle_steps_ = 0.0, busy_seconds_ = 0.0;
+  /// The cost model's [s] of each job, and its sum over the jobs done this run (busy_seconds_
+  /// measured them): the time left is the model's for the jobs left, scaled by the two's ratio.
+  std::vector<double> model_seconds_;
+  double model_seconds_done_ = 0.0;
   std::chrono::steady_clock::time_point last_status_ = std::chrono::steady_clock::now();
   bool changed_ = true;
   std::vector<RunningJob> running_;

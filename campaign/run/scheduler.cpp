@@ -109,4 +109,14 @@ double Scheduler::remaining_particle_steps() const {
   return total;
 }
 
+double Scheduler::remaining(const std::vector<double>& cost) const {
+  double total = 0.0;
+  for (std::size_t k = 0; k < state_.size(); ++k) {
+    if (state_[k] == State::pending || state_[k] == State::running) {
+      total += cost.at(k);
+    }
+  }
+  return total;
+}
+
 }  // namespace jam::campaign

@@ -39,6 +39,8 @@ class Scheduler {
   std::size_t pending() const { return pending_; }
   /// Estimated particle-steps of the pending and running jobs.
   double remaining_particle_steps() const;
+  /// Σ cost[k] over the jobs pending or running (cost: one number per job of the plan).
+  double remaining(const std::vector<double>& cost) const;
 
  private:
   enum class State { pending, running, done, failed };

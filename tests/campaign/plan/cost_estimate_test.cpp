@@ -59,7 +59,7 @@ TEST(CostEstimate, ARelaxationAfterLoadingToALowPressureUnjams) {
     ASSERT_EQ(k.size(), 4u);
     EXPECT_EQ(k[2].first, StageKind::compression);
     EXPECT_EQ(k[3].first, target < model.relax_holds_above_pressure ? StageKind::relax_gas
-                                                                     : StageKind::relax_balance)
+                                                                    : StageKind::relax_balance)
         << target;
   }
 }
@@ -77,6 +77,30 @@ TEST(CostEstimate, LoadingToATargetPressureEndsOnTheJammedBranch) {
   EXPECT_NEAR(k[2].second,
               model.expansion_factor * std::log(0.63 / end) / (3.0 * 10.0) / planned_time_step(job),
               1e-6 * k[2].second);
+}
+
+TEST(CostEstimate, AGasRelaxationIsPricedAtTheGasThroughput) {
+  CostModel model = calibrated_cost_model();
+  model.particle_steps_per_second = 1e7;
+  model.gas_particle_steps_per_second = 4e7;
+  // A gas relaxation (φ = 0.50 at μ = 0.5) runs to its cap; the compression after it and the
+  // relaxation that holds the loaded packing are on a packing.
+  core::IsotropicStage compress;
+  compress.strain_rate = 10.0;
+  compress.target_pressure = 2e-2;
+  compress.relax_after = true;
+  compress.relax = relax_at(0.5);
+  const core::Job job = inserted_at(0.50, {relax_at(0.5), compress});
+  const JobSteps steps = estimated_job_steps(job, 0.0, model);
+  const auto k = kinds(job, model);
+  ASSERT_EQ(k.size(), 4u);
+  ASSERT_EQ(k[1].first, StageKind::relax_gas);
+  ASSERT_EQ(k[3].first, StageKind::relax_balance);
+  EXPECT_DOUBLE_EQ(steps.gas, k[1].second);
+  EXPECT_DOUBLE_EQ(steps.all, k[1].second + k[2].second + k[3].second);
+  EXPECT_DOUBLE_EQ(steps.all, estimated_steps(job, 0.0, model));
+  EXPECT_DOUBLE_EQ(core_seconds(steps, 1000, model),
+                   1000.0 * steps.gas / 4e7 + 1000.0 * (steps.all - steps.gas) / 1e7);
 }
 
 TEST(CostEstimate, TheJammingPointFallsFromFrictionlessToFrictional) {

@@ -18,8 +18,12 @@ TEST(PlanSummary, TheJsonEstimateAddsUpItsSetsAndConvertsAtItsThroughput) {
     by_hand += job.estimated_steps * static_cast<double>(job.grains);
   }
   EXPECT_DOUBLE_EQ(summary["particle_steps"].get<double>(), by_hand);
-  EXPECT_DOUBLE_EQ(summary["core_hours"].get<double>(),
-                   by_hand / measured_particle_steps_per_second / 3600.0);
+  // Every particle-step at one of the model's two throughputs: the mean lies between them.
+  const CostModel model = calibrated_cost_model();
+  const double mean = by_hand / (summary["core_hours"].get<double>() * 3600.0);
+  EXPECT_DOUBLE_EQ(summary["particle_steps_per_second"].get<double>(), mean);
+  EXPECT_GE(mean, model.particle_steps_per_second * (1.0 - 1e-12));
+  EXPECT_LE(mean, model.gas_particle_steps_per_second * (1.0 + 1e-12));
   double sets = 0.0;
   std::size_t jobs = 0;
   for (const auto& set : summary["sets"]) {
