@@ -48,6 +48,7 @@ if(NOT HDF5_IS_PARALLEL)
   message(FATAL_ERROR "jamcampaign needs a parallel HDF5 (Debian: libhdf5-openmpi-dev); found a serial one at ${HDF5_INCLUDE_DIRS}")
 endif()
 
+include(cmake/jam_library.cmake)
 add_subdirectory(cli)
 add_subdirectory(core)
 add_subdirectory(campaign)

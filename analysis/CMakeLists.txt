@@ -1,6 +1,7 @@
 # Post-processing: free functions over plain data (std::vector, Eigen) and core's public types
 # (State, Simulation) for the viewer exports. No MPI, no HDF5.
-add_library(jam_analysis
+jam_library(analysis
+  SOURCES
   fit/levenberg_marquardt.cpp
   jamming/jamming_fit.cpp
   jamming/threshold_jamming_density.cpp
@@ -17,33 +18,29 @@ add_library(jam_analysis
   export/vtu_file.cpp
   export/lammps_dump.cpp
   export/lammps_data.cpp
-)
-add_library(jam::analysis ALIAS jam_analysis)
-target_include_directories(jam_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jam_analysis PUBLIC Eigen3::Eigen jam::core)
+  LINKS Eigen3::Eigen jam::core)
 
 # The campaign's answers from a store (reads it through campaign/'s StoreReader).
-add_library(jam_analysis_report
+jam_library(analysis_report
+  SOURCES
   report/campaign_analysis.cpp
   report/answers.cpp
   report/answer_errors.cpp
   report/report_files.cpp
   report/figures.cpp
-  report/output_manifest.cpp)
-add_library(jam::analysis_report ALIAS jam_analysis_report)
-target_include_directories(jam_analysis_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jam_analysis_report PUBLIC jam::analysis jam::campaign)
+  report/output_manifest.cpp
+  LINKS jam::analysis jam::campaign)
 
 # Stores of one campaign with one knob changed, compared with a reference store: accuracy
 # against cost.
-add_library(jam_analysis_compare
+jam_library(analysis_compare
+  SOURCES
   compare/paired_differences.cpp
   compare/pareto_front.cpp
   compare/store_comparison.cpp
   compare/compare_files.cpp
-  compare/compare_figure.cpp)
-add_library(jam::analysis_compare ALIAS jam_analysis_compare)
-target_link_libraries(jam_analysis_compare PUBLIC jam::analysis_report)
+  compare/compare_figure.cpp
+  LINKS jam::analysis_report)
 
 add_executable(jamanalyze jamanalyze.cpp)
 target_link_libraries(jamanalyze PRIVATE jam::analysis_compare jam::cli)

@@ -172,16 +172,18 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
 
 }  // namespace
 
+// What each exit status means (--help shows it).
+constexpr const char* exit_statuses =
+    "0 written; 2 bad input or a failed analysis (a store that does not open: "
+    "nothing written) or a command-line error.\nBefore writing, the files an earlier "
+    "jamanalyze wrote into --out (its jamanalyze-manifest.txt) are removed; nothing else is.";
+
 int main(int argc, char** argv) {
   CLI::App app{
       "jamanalyze: jamming densities, critical states and failure envelopes of a store; with "
       "--compare, the error of each answer of candidate stores against a reference store and "
       "its cost"};
-  app.set_version_flag("--version", jam::core::version_text("jamanalyze"));
-  app.footer(
-      "Exit status: 0 written; 2 bad input or a failed analysis (a store that does not open: "
-      "nothing written) or a command-line error.\nBefore writing, the files an earlier "
-      "jamanalyze wrote into --out (its jamanalyze-manifest.txt) are removed; nothing else is.");
+  jam::cli::describe_program(app, jam::core::version_text("jamanalyze"), exit_statuses);
   std::string store_path, out = "analysis";
   auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
   std::vector<std::string> exports, compared;

@@ -73,12 +73,14 @@ nlohmann::json measurements(const jam::core::Simulation& simulation,
 
 }  // namespace
 
+// What each exit status means (--help shows it).
+constexpr const char* exit_statuses =
+    "0 measured (one JSON line); 1 a packing that does not read or a run that "
+    "fails; 2 a command-line error.";
+
 int main(int argc, char** argv) {
   CLI::App app{"jambench: particle-steps per second of the jamcampaign core on a packing"};
-  app.set_version_flag("--version", jam::core::version_text("jambench"));
-  app.footer(
-      "Exit status: 0 measured (one JSON line); 1 a packing that does not read or a run that "
-      "fails; 2 a command-line error.");
+  jam::cli::describe_program(app, jam::core::version_text("jambench"), exit_statuses);
   std::string packing_path;
   std::int64_t steps = 0;
   double dt = 2e-8;

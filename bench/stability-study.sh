@@ -17,7 +17,7 @@ json() { python3 -c "import json,sys; d=json.loads(sys.stdin.readline()); print(
 limit=$("$bin/jambench" --packing "$packing" --steps 1 --dt 1e-9 | json 'd["packing_time_step"]')
 echo "packing limit: $limit s" | tee "$out/limit.txt"
 
-if [[ $parts == *timestep* ]]; then
+timestep_part() {
   # Dense packing under isochoric shear at 10/s for a strain of 2e-3: stress against the
   # smallest step, and what the run says, for Δt from 0.1 to 1.5 of the packing's limit.
   echo "fraction,dt,exit,p_pa,q_pa,contacts_per_particle,message" > "$out/timestep.csv"
@@ -35,10 +35,9 @@ if [[ $parts == *timestep* ]]; then
       echo "$f,$dt,$code,,,,\"$(tr -d '\n"' < "$out/timestep-$f.err")\"" >> "$out/timestep.csv"
     fi
   done
-  cat "$out/timestep.csv"
-fi
+}
 
-if [[ $parts == *energy* ]]; then
+energy_part() {
   # Undamped, frictionless, unloaded: kinetic + elastic energy should stay constant.
   echo "fraction,dt,steps,energy_start_j,energy_end_j,relative_drift" > "$out/energy.csv"
   for f in 0.1 0.25 0.5 0.75 0.9; do
@@ -48,10 +47,9 @@ if [[ $parts == *energy* ]]; then
       --energy --force | json "','.join(map(str,[$f,$dt,d['steps'],d['energy_j'][0],d['energy_j'][1],
         (d['energy_j'][1]-d['energy_j'][0])/d['energy_j'][0]]))" >> "$out/energy.csv"
   done
-  cat "$out/energy.csv"
-fi
+}
 
-if [[ $parts == *protocols* ]]; then
+protocols_part() {
   echo "case,exit,status,outcomes,failure,final_phi,final_p,final_q,wall_seconds,steps" > "$out/protocols.csv"
   for job in high-rate-1e3 high-rate-1e4 insert-0.70 friction-1000 b1-to-0.6 liquefying-shear; do
     rm -rf "$out/$job"
@@ -71,10 +69,9 @@ fields = [job, code, s.get("status"), outcomes, s.get("reason", ""), final.get("
 print(",".join('"%s"' % str(f).replace('"', "'") for f in fields))
 PY
   done
-  cat "$out/protocols.csv"
-fi
+}
 
-if [[ $parts == *scaling* ]]; then
+scaling_part() {
   # Cost per particle-step and memory per grain against N (insertion at phi = 0.6 and a relaxation
   # of 3000 steps; N is the requested count, the insertion rounds it).
   echo "grains,side_m,steps,wall_seconds,max_rss_kb,rss_per_grain_bytes,particle_steps_per_second" > "$out/scaling.csv"
@@ -91,5 +88,11 @@ steps = s["steps"]; wall = s["wall_seconds"]
 print(f"{n},{side},{steps},{wall},{rss},{rss*1024/n:.0f},{n*steps/wall:.4g}")
 PY
   done
-  cat "$out/scaling.csv"
-fi
+}
+
+for part in $parts; do
+  case $part in
+    timestep | energy | protocols | scaling) "${part}_part" && cat "$out/$part.csv" ;;
+    *) echo "stability-study.sh: no part named $part (timestep energy protocols scaling)" >&2; exit 2 ;;
+  esac
+done

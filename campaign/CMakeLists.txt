@@ -1,17 +1,24 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
 # run/interrupts.cpp (signals to a stop request, no MPI) serves jamjob as well as the campaign.
-add_library(jam_job job/json_fields.cpp job/job_json.cpp job/json_file.cpp job/starting_specimen.cpp
-            plan/content_hash.cpp plan/job_role.cpp run/interrupts.cpp)
-add_library(jam::job ALIAS jam_job)
-target_include_directories(jam_job PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jam_job PUBLIC jam::core nlohmann_json::nlohmann_json)
+jam_library(job
+  SOURCES
+  job/json_fields.cpp
+  job/job_json.cpp
+  job/json_file.cpp
+  job/starting_specimen.cpp
+  plan/content_hash.cpp
+  plan/job_role.cpp
+  run/interrupts.cpp
+  LINKS jam::core nlohmann_json::nlohmann_json)
 
 add_executable(jamjob job/jamjob.cpp)
 target_link_libraries(jamjob PRIVATE jam::job jam::cli)
 
 # The campaign engine: plan (expansion, hashes, cost), store (HDF5 through the MPI-IO driver),
 # run (job execution with checkpoints, scheduling, the MPI master and workers).
-add_library(jam_campaign
+find_package(Threads REQUIRED)
+jam_library(campaign
+  SOURCES
   plan/campaign_plan.cpp
   plan/cost_estimate.cpp
   plan/plan_summary.cpp
@@ -38,11 +45,8 @@ add_library(jam_campaign
   run/local_worker.cpp
   run/worker_ranks.cpp
   run/master.cpp
-  run/campaign_run.cpp)
-add_library(jam::campaign ALIAS jam_campaign)
-target_include_directories(jam_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Threads REQUIRED)
-target_link_libraries(jam_campaign PUBLIC jam::job MPI::MPI_CXX HDF5::HDF5 Threads::Threads)
+  run/campaign_run.cpp
+  LINKS jam::job MPI::MPI_CXX HDF5::HDF5 Threads::Threads)
 
 add_executable(jamcampaign jamcampaign.cpp)
 target_link_libraries(jamcampaign PRIVATE jam::campaign jam::cli)

@@ -132,6 +132,13 @@ int plan_and_run(Request& r, int rank, int ranks) {
 
 }  // namespace
 
+// What each exit status means (--help shows it).
+constexpr const char* exit_statuses =
+    "0 complete; 1 complete with failed jobs; 2 bad input (nothing written; a "
+    "command-line error too); 3 interrupted by SIGTERM, SIGUSR1 or SIGINT (every running job "
+    "checkpointed: run the same command to resume; under mpirun use jamcampaign-mpirun for "
+    "status 3); 4 another error.";
+
 int main(int argc, char** argv) {
   // Rank 0 runs jobs on a second thread that never calls MPI: MPI from the main thread only.
   int threading = MPI_THREAD_SINGLE;
@@ -155,12 +162,7 @@ int main(int argc, char** argv) {
   }
 
   CLI::App app{"jamcampaign: run (or resume) a DEM campaign into one HDF5 store"};
-  app.set_version_flag("--version", jam::core::version_text("jamcampaign"));
-  app.footer(
-      "Exit status: 0 complete; 1 complete with failed jobs; 2 bad input (nothing written; a "
-      "command-line error too); 3 interrupted by SIGTERM, SIGUSR1 or SIGINT (every running job "
-      "checkpointed: run the same command to resume; under mpirun use jamcampaign-mpirun for "
-      "status 3); 4 another error.");
+  jam::cli::describe_program(app, jam::core::version_text("jamcampaign"), exit_statuses);
   Request request;
   describe_command_line(app, request);
   if (const auto status = jam::cli::parse_command_line(app, argc, argv, rank == 0)) {

@@ -5,11 +5,20 @@
 
 #include <CLI/CLI.hpp>
 #include <optional>
+#include <string>
 
 namespace jam::cli {
 
 /// Status of a command line that was not accepted.
 inline constexpr int usage_error = 2;
+
+/// Gives app its --version flag (version, the text that prints) and a footer that begins
+/// "Exit status: " followed by statuses, what each exit status means.
+inline void describe_program(CLI::App& app, const std::string& version,
+                             const std::string& statuses) {
+  app.set_version_flag("--version", version);
+  app.footer("Exit status: " + statuses);
+}
 
 /// Parses argc/argv into app. Returns nothing when the program should go on; otherwise the
 /// status to end with: 0 after printing --help, usage_error after printing what is wrong

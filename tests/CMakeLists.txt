@@ -1,4 +1,6 @@
 include(GoogleTest)
+# common/: what tests of every folder share.
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(core)
 add_subdirectory(campaign)
 add_subdirectory(analysis)

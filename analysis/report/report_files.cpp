@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "export/atomic_text_file.hpp"
+#include "protocol/name_table.hpp"
 #include "report/answer_errors.hpp"
 #include "report/paper_values.hpp"
 
@@ -45,18 +46,14 @@ json label_json(const JobLabel& l) {
   return {{"set", l.set}, {"set_index", l.set_index}, {"job", l.job}};
 }
 
+constexpr core::NameTable<SteadyStateStatus, 4> steady_state_names = {
+    {{SteadyStateStatus::steady, "steady"},
+     {SteadyStateStatus::liquefied, "liquefied"},
+     {SteadyStateStatus::drifting, "drifting"},
+     {SteadyStateStatus::too_short, "too_short"}}};
+
 const char* status_text(SteadyStateStatus s) {
-  switch (s) {
-    case SteadyStateStatus::steady:
-      return "steady";
-    case SteadyStateStatus::liquefied:
-      return "liquefied";
-    case SteadyStateStatus::drifting:
-      return "drifting";
-    case SteadyStateStatus::too_short:
-      break;
-  }
-  return "too_short";
+  return core::name_in(steady_state_names, s, "too_short");
 }
 
 // x to digits significant digits ("—" when it is no number).
@@ -175,54 +172,59 @@ json varying_friction_json(const CampaignAnalysis& a) {
   return friction;
 }
 
-std::string jamming_table(const CampaignAnalysis& a) {
+// A CSV table with 10 significant digits: the header (its line end included), then one line per
+// item, written by row(out, item) without its line end.
+template <class Items, class Row>
+std::string csv_table(const char* header, const Items& items, Row row) {
   std::ostringstream out;
   out.precision(10);
-  out << "set,set_index,phi_0,strain_rate,phi_j_threshold,final_p,phi_j_z,phi_j_z_error,"
-         "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4\n";
-  for (const auto& t : a.compressions) {
-    out << t.label.set << ',' << t.label.set_index << ',' << t.phi_0 << ',' << t.strain_rate << ','
-        << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << ',' << t.final_pressure << ','
-        << t.fit_z.law.phi_j << ',' << t.fit_z.standard_error.phi_j << ',' << t.fit_z.law.p_0 << ','
-        << t.fit_z.law.gamma_p << ',' << t.fit_z.z_j << ',' << t.fit_z4.law.phi_j << ','
-        << t.fit_z4.standard_error.phi_j << ',' << t.fit_z4.law.p_0 << ',' << t.fit_z4.law.gamma_p
-        << ',' << t.fit_z4.z_j << '\n';
+  out << header;
+  for (const auto& item : items) {
+    row(out, item);
+    out << '\n';
   }
   return out.str();
+}
+
+std::string jamming_table(const CampaignAnalysis& a) {
+  return csv_table(
+      "set,set_index,phi_0,strain_rate,phi_j_threshold,final_p,phi_j_z,phi_j_z_error,"
+      "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4\n",
+      a.compressions, [](std::ostream& row_out, const auto& t) {
+        row_out << t.label.set << ',' << t.label.set_index << ',' << t.phi_0 << ',' << t.strain_rate
+                << ',' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << ',' << t.final_pressure
+                << ',' << t.fit_z.law.phi_j << ',' << t.fit_z.standard_error.phi_j << ','
+                << t.fit_z.law.p_0 << ',' << t.fit_z.law.gamma_p << ',' << t.fit_z.z_j << ','
+                << t.fit_z4.law.phi_j << ',' << t.fit_z4.standard_error.phi_j << ','
+                << t.fit_z4.law.p_0 << ',' << t.fit_z4.law.gamma_p << ',' << t.fit_z4.z_j;
+      });
 }
 
 std::string critical_states_table(const CampaignAnalysis& a) {
-  std::ostringstream out;
-  out.precision(10);
-  out << "set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3\n";
-  for (const auto& s : a.critical_states) {
-    out << s.label.set << ',' << s.label.set_index << ',' << s.source_set << ',' << s.b << ','
-        << status_text(s.steady.status) << ',' << s.phi << ',' << s.pressure << ',' << s.deviatoric
-        << ',' << s.principal[0] << ',' << s.principal[1] << ',' << s.principal[2] << '\n';
-  }
-  return out.str();
+  return csv_table("set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3\n",
+                   a.critical_states, [](std::ostream& row_out, const auto& s) {
+                     row_out << s.label.set << ',' << s.label.set_index << ',' << s.source_set
+                             << ',' << s.b << ',' << status_text(s.steady.status) << ',' << s.phi
+                             << ',' << s.pressure << ',' << s.deviatoric << ',' << s.principal[0]
+                             << ',' << s.principal[1] << ',' << s.principal[2];
+                   });
 }
 
 std::string specimens_table(const CampaignAnalysis& a) {
-  std::ostringstream out;
-  out.precision(10);
-  out << "set,set_index,role,specimen,phi,p,z4\n";
-  for (const auto& s : a.specimens) {
-    out << s.label.set << ',' << s.label.set_index << ',' << campaign::role_name(s.role) << ','
-        << s.name << ',' << s.phi << ',' << s.pressure << ',' << s.z4 << '\n';
-  }
-  return out.str();
+  return csv_table("set,set_index,role,specimen,phi,p,z4\n", a.specimens,
+                   [](std::ostream& row_out, const auto& s) {
+                     row_out << s.label.set << ',' << s.label.set_index << ','
+                             << campaign::role_name(s.role) << ',' << s.name << ',' << s.phi << ','
+                             << s.pressure << ',' << s.z4;
+                   });
 }
 
 std::string varying_friction_table(const CampaignAnalysis& a) {
-  std::ostringstream out;
-  out.precision(10);
-  out << "set,set_index,phi_0l,mu_0,p,phi\n";
-  for (const auto& f : a.friction) {
-    out << f.label.set << ',' << f.label.set_index << ',' << f.phi_0l << ',' << f.mu_0 << ','
-        << f.pressure << ',' << f.phi << '\n';
-  }
-  return out.str();
+  return csv_table("set,set_index,phi_0l,mu_0,p,phi\n", a.friction,
+                   [](std::ostream& row_out, const auto& f) {
+                     row_out << f.label.set << ',' << f.label.set_index << ',' << f.phi_0l << ','
+                             << f.mu_0 << ',' << f.pressure << ',' << f.phi;
+                   });
 }
 
 // The rows of report.md's table about jamming: φ_j of the paper's two tests, φ_jm, the densest.

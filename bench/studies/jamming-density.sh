@@ -38,27 +38,8 @@ JSON
     done
   done
 done
-run_one() {
-  local top=$1 out=$2 name=$3
-  "$top/build/bin/jamjob" "$out/$name.json" --out "$out/$name" > "$out/$name.log" 2>&1 || true
-  python3 - "$out/$name" "$name" <<'PY'
-import csv, json, sys
-folder, name = sys.argv[1], sys.argv[2]
-summary = json.load(open(folder + "/summary.json"))
-rows = list(csv.DictReader(open(folder + "/rows.csv")))
-compression = [r for r in rows if r["stage"] == "4"]
-jammed = [r for r in compression if float(r["p"]) > 1e-5]
-print(json.dumps({"job": name, "status": summary["status"],
-                  "phi_j": float(jammed[0]["solid_fraction"]) if jammed else None,
-                  "z_at_phi_j": float(jammed[0]["z"]) if jammed else None,
-                  "relax_outcomes": [s["outcome"] + "@" + str(s["steps"]) for s in summary.get("stages", [])
-                                     if s["stage"] == "relax"],
-                  "final_p": summary.get("final", {}).get("p"),
-                  "steps": summary.get("steps"), "wall_seconds": round(summary["wall_seconds"], 1)}))
-PY
-}
-export -f run_one
-xargs -P 2 -I{} bash -c 'run_one "$0" "$1" "$2"' "$top" "$out" {} < "$jobs_file" | tee "$out/results.jsonl"
+source "$top/bench/studies/run_jobs.sh"
+run_jobs "$top" "$out" "$top/bench/studies/jamming-density-summary.py"
 python3 - "$out/results.jsonl" <<'PY'
 import json, sys, statistics, collections
 groups = collections.defaultdict(list)

@@ -29,25 +29,5 @@ for mu0 in $mu0s; do
 JSON
   echo "$name" >> "$out/jobs.txt"
 done
-run_one() {
-  local top=$1 out=$2 name=$3
-  "$top/build/bin/jamjob" "$out/$name.json" --out "$out/$name" > "$out/$name.log" 2>&1 || true
-  python3 - "$out/$name" "$name" <<'PY'
-import csv, json, sys
-folder, name = sys.argv[1], sys.argv[2]
-summary = json.load(open(folder + "/summary.json"))
-rows = list(csv.DictReader(open(folder + "/rows.csv")))
-def last(stage):
-    r = [x for x in rows if x["stage"] == stage]
-    return r[-1] if r else None
-a, b = last("1"), last("3")
-print(json.dumps({"job": name, "status": summary["status"],
-                  "after_mu0": {"p": float(a["p"]), "z": float(a["z"])} if a else None,
-                  "after_mu05": {"p": float(b["p"]), "z": float(b["z"]), "z4": float(b["z4"])} if b else None,
-                  "relax_outcomes": [s["outcome"] + "@" + str(s["steps"]) for s in summary.get("stages", [])
-                                     if s["stage"] == "relax"],
-                  "wall_seconds": round(summary["wall_seconds"], 1)}))
-PY
-}
-export -f run_one
-xargs -P 2 -I{} bash -c 'run_one "$0" "$1" "$2"' "$top" "$out" {} < "$out/jobs.txt" | tee "$out/results.jsonl"
+source "$top/bench/studies/run_jobs.sh"
+run_jobs "$top" "$out" "$top/bench/studies/varying-friction-summary.py"

@@ -148,104 +148,89 @@ void write_outputs(const std::string& out_dir, const jam::core::JobRunner& runne
   std::cout << summary.dump() << std::endl;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  jam::campaign::catch_interrupts();
-  CLI::App app{"jamjob: run one specimen job (JSON) and write its rows, specimens and summary"};
-  app.set_version_flag("--version", jam::core::version_text("jamjob"));
-  app.footer(
-      "Exit status: 0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
-      "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
-      "SIGTERM or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
-      "error: 2.");
+// The command line's values.
+struct Options {
   std::string job_path, start_path, out_dir = "jamjob-out", checkpoint_path;
   std::int64_t checkpoint_every = 1'000'000;
   double status_seconds = 30.0;
-  app.add_option("job", job_path, "job description (JSON)")->required();
-  app.add_option("--start", start_path,
+};
+
+void describe_options(CLI::App& app, Options& o) {
+  app.add_option("job", o.job_path, "job description (JSON)")->required();
+  app.add_option("--start", o.start_path,
                  "start from a specimen: a saved state (.jamstate), a packing text file (the "
                  "format of bench/packings/: \"N L\" then N lines \"x y z\" [m]) or a LAMMPS "
                  "data file (atom_style sphere, units si)")
       ->check(CLI::ExistingFile);
-  app.add_option("--out", out_dir, "output folder (rows.csv, summary.json, NAME.jamstate)")
+  app.add_option("--out", o.out_dir, "output folder (rows.csv, summary.json, NAME.jamstate)")
       ->capture_default_str();
-  app.add_option("--checkpoint", checkpoint_path,
+  app.add_option("--checkpoint", o.checkpoint_path,
                  "job-state file: resumed from when it exists, rewritten every --checkpoint-every "
                  "steps and at an interrupt (the same command continues a killed job bit for "
                  "bit); default: OUT/checkpoint.jobstate, written only at an interrupt and "
                  "removed when the job ends");
-  app.add_option("--checkpoint-every", checkpoint_every, "steps between checkpoints")
+  app.add_option("--checkpoint-every", o.checkpoint_every, "steps between checkpoints")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--status-seconds", status_seconds, "wall time between progress lines [s]")
+  app.add_option("--status-seconds", o.status_seconds, "wall time between progress lines [s]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
-    return *status;
-  }
-  const bool implicit_checkpoint = checkpoint_path.empty();
-  if (implicit_checkpoint) {
-    checkpoint_path = (std::filesystem::path(out_dir) / "checkpoint.jobstate").string();
-  }
+}
 
-  Prepared prepared;
-  try {
-    prepared = prepare(job_path, start_path, out_dir, checkpoint_path);
-  } catch (const std::exception& e) {
-    std::cerr << "jamjob: " << e.what() << "\n";
-    return 2;  // nothing written
-  }
-  const jam::core::Job& job = prepared.job;
-  std::optional<jam::core::JobRunner>& runner = prepared.runner;
+constexpr int interrupted = 3;
+
+// Runs the prepared job to its end (status 0, or 1 when it fails: the summary says why) or to
+// an interrupt (a checkpoint, then status 3). Prints a line as each stage ends and a progress
+// line every status_seconds; checkpoints every checkpoint_every steps unless implicit.
+int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
+  jam::core::JobRunner& runner = *prepared.runner;
   nlohmann::json& summary = prepared.summary;
-  const std::string& identity = prepared.identity;
-
-  summary["job"] = job_path;
   const auto begin = std::chrono::steady_clock::now();
   const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   };
-  int status = 0;
   const auto checkpoint = [&] {
-    jam::core::JobState state = runner->save();
-    state.job_identity = identity;
-    const auto folder = std::filesystem::path(checkpoint_path).parent_path();
+    jam::core::JobState state = runner.save();
+    state.job_identity = prepared.identity;
+    const auto folder = std::filesystem::path(o.checkpoint_path).parent_path();
     if (!folder.empty()) {
       std::filesystem::create_directories(folder);
     }
-    jam::core::write_job_state_file(checkpoint_path, std::move(state));
+    jam::core::write_job_state_file(o.checkpoint_path, std::move(state));
   };
+  const auto steps = [&] { return runner.simulation() ? runner.simulation()->step_count() : 0; };
+  int status = 0;
   try {
     auto last_status = begin;
-    std::size_t stages_reported = runner->result().outcomes.size();
+    std::size_t stages_reported = runner.result().outcomes.size();
     std::int64_t since_checkpoint = 0;
     constexpr std::int64_t chunk = 1000;  // steps between looks at the clock and the signals
-    bool finished = runner->finished();
+    bool finished = runner.finished();
     while (!finished) {
       const std::int64_t budget =
-          implicit_checkpoint ? chunk : std::min(chunk, checkpoint_every - since_checkpoint);
-      const std::int64_t before = runner->simulation() ? runner->simulation()->step_count() : 0;
-      finished = runner->run(budget);
-      since_checkpoint += (runner->simulation() ? runner->simulation()->step_count() : 0) - before;
-      for (; stages_reported < runner->result().outcomes.size(); ++stages_reported) {
-        const auto& o = runner->result().outcomes[stages_reported];
+          implicit_checkpoint ? chunk : std::min(chunk, o.checkpoint_every - since_checkpoint);
+      const std::int64_t before = steps();
+      finished = runner.run(budget);
+      since_checkpoint += steps() - before;
+      for (; stages_reported < runner.result().outcomes.size(); ++stages_reported) {
+        const auto& outcome = runner.result().outcomes[stages_reported];
         std::cout << "jamjob: stage " << stages_reported + 1 << " ("
-                  << jam::core::stage_name(o.stage) << ") " << jam::core::outcome_name(o.outcome)
-                  << " after " << o.steps << " steps" << std::endl;
+                  << jam::core::stage_name(outcome.stage) << ") "
+                  << jam::core::outcome_name(outcome.outcome) << " after " << outcome.steps
+                  << " steps" << std::endl;
       }
       if (!finished && jam::campaign::interrupt_requested()) {
         checkpoint();
-        std::cerr << "jamjob: interrupted; checkpoint in " << checkpoint_path
+        std::cerr << "jamjob: interrupted; checkpoint in " << o.checkpoint_path
                   << ": run the same command to resume" << std::endl;
-        return 3;
+        return interrupted;
       }
-      if (!implicit_checkpoint && (finished || since_checkpoint >= checkpoint_every)) {
+      if (!implicit_checkpoint && (finished || since_checkpoint >= o.checkpoint_every)) {
         checkpoint();
         since_checkpoint = 0;
       }
-      if (!finished && seconds_since(last_status) >= status_seconds) {
-        print_progress(job, *runner, seconds_since(begin));
+      if (!finished && seconds_since(last_status) >= o.status_seconds) {
+        print_progress(prepared.job, runner, seconds_since(begin));
         last_status = std::chrono::steady_clock::now();
       }
     }
@@ -257,10 +242,47 @@ int main(int argc, char** argv) {
     status = 1;
   }
   if (implicit_checkpoint) {
-    std::filesystem::remove(checkpoint_path);
+    std::filesystem::remove(o.checkpoint_path);
   }
   summary["wall_seconds"] = seconds_since(begin);
+  return status;
+}
 
-  write_outputs(out_dir, *runner, summary);
+}  // namespace
+
+// What each exit status means (--help shows it).
+constexpr const char* exit_statuses =
+    "0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
+    "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
+    "SIGTERM or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
+    "error: 2.";
+
+int main(int argc, char** argv) {
+  jam::campaign::catch_interrupts();
+  CLI::App app{"jamjob: run one specimen job (JSON) and write its rows, specimens and summary"};
+  jam::cli::describe_program(app, jam::core::version_text("jamjob"), exit_statuses);
+  Options options;
+  describe_options(app, options);
+  if (const auto status = jam::cli::parse_command_line(app, argc, argv)) {
+    return *status;
+  }
+  const bool implicit_checkpoint = options.checkpoint_path.empty();
+  if (implicit_checkpoint) {
+    options.checkpoint_path =
+        (std::filesystem::path(options.out_dir) / "checkpoint.jobstate").string();
+  }
+  Prepared prepared;
+  try {
+    prepared =
+        prepare(options.job_path, options.start_path, options.out_dir, options.checkpoint_path);
+  } catch (const std::exception& e) {
+    std::cerr << "jamjob: " << e.what() << "\n";
+    return 2;  // nothing written
+  }
+  prepared.summary["job"] = options.job_path;
+  const int status = run_job(options, implicit_checkpoint, prepared);
+  if (status != interrupted) {
+    write_outputs(options.out_dir, *prepared.runner, prepared.summary);
+  }
   return status;
 }

@@ -16,107 +16,62 @@ void write_scalar(hid_t group, const std::string& name, hid_t type, const void* 
   }
 }
 
+hid_t native_type(core::FieldKind kind) {
+  switch (kind) {
+    case core::FieldKind::f64:
+      return H5T_NATIVE_DOUBLE;
+    case core::FieldKind::i64:
+      return H5T_NATIVE_INT64;
+    case core::FieldKind::i32:
+      return H5T_NATIVE_INT32;
+    case core::FieldKind::u8:
+      break;
+  }
+  return H5T_NATIVE_UINT8;
+}
+
 }  // namespace
 
-void Hdf5FieldWriter::operator()(const std::string& name, bool& x) {
-  const std::uint8_t value = x ? 1 : 0;
-  write_scalar(group_, name, H5T_NATIVE_UINT8, &value);
+void Hdf5FieldWriter::add(const std::string& name, const core::FieldSpan& span) {
+  const hid_t type = native_type(span.kind);
+  if (span.shape == core::FieldShape::scalar) {
+    write_scalar(group_, name, type, span.data);
+  } else {
+    const bool triples = span.shape == core::FieldShape::triples;
+    write_dataset(group_, name, type, span.count, triples ? 3 : 0, span.data);
+  }
 }
 
-void Hdf5FieldWriter::operator()(const std::string& name, double& x) {
-  write_scalar(group_, name, H5T_NATIVE_DOUBLE, &x);
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, std::int64_t& x) {
-  write_scalar(group_, name, H5T_NATIVE_INT64, &x);
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, Eigen::Vector3d& x) {
-  write_dataset(group_, name, H5T_NATIVE_DOUBLE, 3, 0, x.data());
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, Eigen::VectorXd& x) {
-  write_dataset(group_, name, H5T_NATIVE_DOUBLE, static_cast<std::uint64_t>(x.size()), 0, x.data());
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, Eigen::Matrix3Xd& x) {
-  write_dataset(group_, name, H5T_NATIVE_DOUBLE, static_cast<std::uint64_t>(x.cols()), 3, x.data());
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, std::vector<std::int64_t>& x) {
-  write_dataset(group_, name, H5T_NATIVE_INT64, x.size(), 0, x.data());
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, std::vector<std::int32_t>& x) {
-  write_dataset(group_, name, H5T_NATIVE_INT32, x.size(), 0, x.data());
-}
-
-void Hdf5FieldWriter::operator()(const std::string& name, std::vector<std::uint8_t>& x) {
-  write_dataset(group_, name, H5T_NATIVE_UINT8, x.size(), 0, x.data());
-}
-
-std::pair<std::uint64_t, std::uint64_t> Hdf5FieldReader::shape(const std::string& name) const {
+std::uint64_t Hdf5FieldReader::extent(const std::string& name, core::FieldKind,
+                                      core::FieldShape shape) const {
   if (!link_exists(group_, name)) {
     throw StoreError(where_ + ": missing field " + name);
   }
-  return dataset_shape(group_, name);
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, bool& x) {
-  std::uint8_t value = 0;
-  shape(name);
-  read_dataset(group_, name, H5T_NATIVE_UINT8, &value);
-  x = value != 0;
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, double& x) {
-  shape(name);
-  read_dataset(group_, name, H5T_NATIVE_DOUBLE, &x);
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, std::int64_t& x) {
-  shape(name);
-  read_dataset(group_, name, H5T_NATIVE_INT64, &x);
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, Eigen::Vector3d& x) {
-  if (shape(name) != std::pair<std::uint64_t, std::uint64_t>{3, 0}) {
-    throw StoreError(where_ + ": field " + name + " is not a 3-vector");
+  const auto [rows, cols] = dataset_shape(group_, name);
+  switch (shape) {
+    case core::FieldShape::scalar:
+      return 1;
+    case core::FieldShape::triple:
+      if (rows != 3 || cols != 0) {
+        throw StoreError(where_ + ": field " + name + " is not a 3-vector");
+      }
+      return 3;
+    case core::FieldShape::list:
+      if (cols != 0) {
+        throw StoreError(where_ + ": field " + name + " is not one-dimensional");
+      }
+      return rows;
+    case core::FieldShape::triples:
+      break;
   }
-  read_dataset(group_, name, H5T_NATIVE_DOUBLE, x.data());
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, Eigen::VectorXd& x) {
-  const auto [rows, cols] = shape(name);
-  if (cols != 0) {
-    throw StoreError(where_ + ": field " + name + " is not one-dimensional");
-  }
-  x.resize(static_cast<Eigen::Index>(rows));
-  read_dataset(group_, name, H5T_NATIVE_DOUBLE, x.data());
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, Eigen::Matrix3Xd& x) {
-  const auto [rows, cols] = shape(name);
   if (cols != 3) {
     throw StoreError(where_ + ": field " + name + " is not an [N][3] array");
   }
-  x.resize(3, static_cast<Eigen::Index>(rows));
-  read_dataset(group_, name, H5T_NATIVE_DOUBLE, x.data());
+  return rows;
 }
 
-void Hdf5FieldReader::operator()(const std::string& name, std::vector<std::int64_t>& x) {
-  x.resize(shape(name).first);
-  read_dataset(group_, name, H5T_NATIVE_INT64, x.data());
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, std::vector<std::int32_t>& x) {
-  x.resize(shape(name).first);
-  read_dataset(group_, name, H5T_NATIVE_INT32, x.data());
-}
-
-void Hdf5FieldReader::operator()(const std::string& name, std::vector<std::uint8_t>& x) {
-  x.resize(shape(name).first);
-  read_dataset(group_, name, H5T_NATIVE_UINT8, x.data());
+void Hdf5FieldReader::fill(const std::string& name, const core::FieldSpan& span) const {
+  read_dataset(group_, name, native_type(span.kind), span.data);
 }
 
 }  // namespace jam::campaign

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/field_span.hpp"
 #include "store/hdf5_handle.hpp"
 
 namespace jam::campaign {
@@ -17,15 +18,13 @@ namespace jam::campaign {
 class Hdf5FieldWriter {
  public:
   explicit Hdf5FieldWriter(hid_t group) : group_(group) {}
-  void operator()(const std::string& name, bool& x);
-  void operator()(const std::string& name, double& x);
-  void operator()(const std::string& name, std::int64_t& x);
-  void operator()(const std::string& name, Eigen::Vector3d& x);
-  void operator()(const std::string& name, Eigen::VectorXd& x);
-  void operator()(const std::string& name, Eigen::Matrix3Xd& x);
-  void operator()(const std::string& name, std::vector<std::int64_t>& x);
-  void operator()(const std::string& name, std::vector<std::int32_t>& x);
-  void operator()(const std::string& name, std::vector<std::uint8_t>& x);
+  /// Visits one field (the types of core/io/field_span.hpp).
+  template <class T>
+  void operator()(const std::string& name, T& x) {
+    core::write_field(*this, name, x);
+  }
+  /// Writes the field as a scalar, [3], [N] or [N][3] dataset; throws StoreError naming it.
+  void add(const std::string& name, const core::FieldSpan& span);
 
  private:
   hid_t group_;
@@ -36,18 +35,17 @@ class Hdf5FieldWriter {
 class Hdf5FieldReader {
  public:
   Hdf5FieldReader(hid_t group, std::string where) : group_(group), where_(std::move(where)) {}
-  void operator()(const std::string& name, bool& x);
-  void operator()(const std::string& name, double& x);
-  void operator()(const std::string& name, std::int64_t& x);
-  void operator()(const std::string& name, Eigen::Vector3d& x);
-  void operator()(const std::string& name, Eigen::VectorXd& x);
-  void operator()(const std::string& name, Eigen::Matrix3Xd& x);
-  void operator()(const std::string& name, std::vector<std::int64_t>& x);
-  void operator()(const std::string& name, std::vector<std::int32_t>& x);
-  void operator()(const std::string& name, std::vector<std::uint8_t>& x);
+  /// Fills one visited field (the types of core/io/field_span.hpp) from its dataset.
+  template <class T>
+  void operator()(const std::string& name, T& x) {
+    core::read_field(*this, name, x);
+  }
+  /// The dataset's count (elements, or rows of an [N][3] dataset) once its shape matches.
+  std::uint64_t extent(const std::string& name, core::FieldKind kind, core::FieldShape shape) const;
+  /// Reads the dataset into span (sized by extent), converting to its element type.
+  void fill(const std::string& name, const core::FieldSpan& span) const;
 
  private:
-  std::pair<std::uint64_t, std::uint64_t> shape(const std::string& name) const;
   hid_t group_;
   std::string where_;
 };

@@ -139,20 +139,33 @@ bool has_attribute(hid_t object, const std::string& name) {
   return H5Aexists(object, name.c_str()) > 0;
 }
 
-std::string read_string_attribute(hid_t object, const std::string& name) {
-  const Handle attribute = open_attribute(object, name);
-  const Handle stored(H5Aget_type(attribute.get()), H5Tclose, "attribute type " + name);
-  if (H5Tget_class(stored.get()) != H5T_STRING || H5Tis_variable_str(stored.get()) > 0) {
-    throw StoreError("attribute " + name + " is not a fixed-length string");
+namespace {
+
+// A fixed-length string of the stored type, read by read(memory type, buffer) (what names the
+// attribute or dataset in messages); the value ends at its first NUL.
+template <class Read>
+std::string read_fixed_string(hid_t stored, const std::string& what, Read read) {
+  if (H5Tget_class(stored) != H5T_STRING || H5Tis_variable_str(stored) > 0) {
+    throw StoreError(what + " is not a fixed-length string");
   }
-  const std::size_t n = H5Tget_size(stored.get());
+  const std::size_t n = H5Tget_size(stored);
   std::string value(n, '\0');
   const Handle type = string_type(n);
-  if (H5Aread(attribute.get(), type.get(), value.data()) < 0) {
-    throw StoreError("cannot read attribute " + name);
+  if (read(type.get(), value.data()) < 0) {
+    throw StoreError("cannot read " + what);
   }
   value.resize(value.find('\0') == std::string::npos ? n : value.find('\0'));
   return value;
+}
+
+}  // namespace
+
+std::string read_string_attribute(hid_t object, const std::string& name) {
+  const Handle attribute = open_attribute(object, name);
+  const Handle stored(H5Aget_type(attribute.get()), H5Tclose, "attribute type " + name);
+  return read_fixed_string(stored.get(), "attribute " + name, [&](hid_t type, char* buffer) {
+    return H5Aread(attribute.get(), type, buffer);
+  });
 }
 
 double read_double_attribute(hid_t object, const std::string& name) {
@@ -187,17 +200,9 @@ std::string read_string_dataset(hid_t location, const std::string& path) {
   const Handle dataset(H5Dopen2(location, path.c_str(), H5P_DEFAULT), H5Dclose,
                        "missing dataset " + path);
   const Handle stored(H5Dget_type(dataset.get()), H5Tclose, "dataset type " + path);
-  if (H5Tget_class(stored.get()) != H5T_STRING || H5Tis_variable_str(stored.get()) > 0) {
-    throw StoreError("dataset " + path + " is not a fixed-length string");
-  }
-  const std::size_t n = H5Tget_size(stored.get());
-  std::string value(n, '\0');
-  const Handle type = string_type(n);
-  if (H5Dread(dataset.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()) < 0) {
-    throw StoreError("cannot read dataset " + path);
-  }
-  value.resize(value.find('\0') == std::string::npos ? n : value.find('\0'));
-  return value;
+  return read_fixed_string(stored.get(), "dataset " + path, [&](hid_t type, char* buffer) {
+    return H5Dread(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
+  });
 }
 
 void write_text(hid_t group, const std::string& name, const std::string& value) {

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdio>
 
+#include "protocol/name_table.hpp"
+
 namespace jam::campaign {
 
 std::string write_marker(const std::string& store_path) {
@@ -10,15 +12,9 @@ std::string write_marker(const std::string& store_path) {
 }
 
 const char* status_name(JobStatus status) {
-  switch (status) {
-    case JobStatus::done:
-      return "done";
-    case JobStatus::failed:
-      return "failed";
-    case JobStatus::pending:
-      break;
-  }
-  return "pending";
+  static constexpr core::NameTable<JobStatus, 3> names = {
+      {{JobStatus::pending, "pending"}, {JobStatus::done, "done"}, {JobStatus::failed, "failed"}}};
+  return core::name_in(names, status, "pending");
 }
 
 Handle job_table_type() {

@@ -7,6 +7,24 @@ namespace jam::core {
 
 namespace {
 
+/// Kinetic energy ½·m·|u|² [J] of one grain at the whole step, u = v + ½·kick·f with v at t−Δt/2
+/// (translation: v, f, 1/m; rotation: ω, torque, 1/I).
+inline double on_step_energy(const double* v, const double* f, double kick, double inverse) {
+  double on_step = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double u = v[a] + 0.5 * kick * f[a];
+    on_step += u * u;
+  }
+  return 0.5 * on_step / inverse;
+}
+
+/// v += kick·f on the three components of one grain.
+inline void apply_kick(double* v, const double* f, double kick) {
+  v[0] += kick * f[0];
+  v[1] += kick * f[1];
+  v[2] += kick * f[2];
+}
+
 template <bool Spins, bool Energy>
 LeapfrogResult step(Particles& p, double dt, const Eigen::Vector3d& stretch) {
   const Eigen::Index n = p.size();
@@ -24,16 +42,9 @@ LeapfrogResult step(Particles& p, double dt, const Eigen::Vector3d& stretch) {
     const Eigen::Index k = 3 * i;
     const double kick = inverse_mass[i] * dt;
     if constexpr (Energy) {
-      double on_step = 0.0;
-      for (int a = 0; a < 3; ++a) {
-        const double va = v[k + a] + 0.5 * kick * f[k + a];
-        on_step += va * va;
-      }
-      result.translational_energy += 0.5 * on_step / inverse_mass[i];
+      result.translational_energy += on_step_energy(v + k, f + k, kick, inverse_mass[i]);
     }
-    v[k] += kick * f[k];
-    v[k + 1] += kick * f[k + 1];
-    v[k + 2] += kick * f[k + 2];
+    apply_kick(v + k, f + k, kick);
     x[k] = sx * x[k] + v[k] * dt;
     x[k + 1] = sy * x[k + 1] + v[k + 1] * dt;
     x[k + 2] = sz * x[k + 2] + v[k + 2] * dt;
@@ -42,16 +53,9 @@ LeapfrogResult step(Particles& p, double dt, const Eigen::Vector3d& stretch) {
     if constexpr (Spins) {
       const double spin_kick = inverse_inertia[i] * dt;
       if constexpr (Energy) {
-        double on_step = 0.0;
-        for (int a = 0; a < 3; ++a) {
-          const double wa = w[k + a] + 0.5 * spin_kick * t[k + a];
-          on_step += wa * wa;
-        }
-        result.rotational_energy += 0.5 * on_step / inverse_inertia[i];
+        result.rotational_energy += on_step_energy(w + k, t + k, spin_kick, inverse_inertia[i]);
       }
-      w[k] += spin_kick * t[k];
-      w[k + 1] += spin_kick * t[k + 1];
-      w[k + 2] += spin_kick * t[k + 2];
+      apply_kick(w + k, t + k, spin_kick);
     } else if constexpr (Energy) {
       const double wa = w[k] * w[k] + w[k + 1] * w[k + 1] + w[k + 2] * w[k + 2];
       result.rotational_energy += 0.5 * wa / inverse_inertia[i];

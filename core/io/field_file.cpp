@@ -31,38 +31,14 @@ std::uint64_t checksum(const char* bytes, std::size_t n) {
 }
 using Kind = FieldArray::Kind;
 
-template <class T>
-constexpr Kind kind_of() {
-  if constexpr (std::is_same_v<T, double>) {
-    return Kind::f64;
-  } else if constexpr (std::is_same_v<T, std::int64_t>) {
-    return Kind::i64;
-  } else if constexpr (std::is_same_v<T, std::int32_t>) {
-    return Kind::i32;
-  } else {
-    static_assert(std::is_same_v<T, std::uint8_t> || std::is_same_v<T, char>);
-    return Kind::u8;
-  }
-}
-
 std::size_t width_of(Kind kind) {
   return kind == Kind::u8 ? 1 : (kind == Kind::i32 ? 4 : 8);
 }
 
-template <class T>
-FieldArray make_field(const T* data, std::uint64_t rows, std::uint64_t cols) {
-  FieldArray f{kind_of<T>(), rows, cols, std::vector<char>(rows * cols * sizeof(T))};
-  if (!f.bytes.empty()) {
-    std::memcpy(f.bytes.data(), data, f.bytes.size());
-  }
-  return f;
-}
-
-template <class T>
-void copy_out(const FieldArray& f, T* out) {
-  if (!f.bytes.empty()) {
-    std::memcpy(out, f.bytes.data(), f.bytes.size());
-  }
+// The stored (rows, cols) of a field of this shape and count.
+std::pair<std::uint64_t, std::uint64_t> stored_shape(FieldShape shape, std::uint64_t count) {
+  return shape == FieldShape::triples ? std::pair{std::uint64_t{3}, count}
+                                      : std::pair{count, std::uint64_t{1}};
 }
 
 template <class T>
@@ -81,39 +57,13 @@ T get(std::istream& in, const std::string& path) {
 
 }  // namespace
 
-void FieldFileWriter::operator()(const std::string& name, bool& x) {
-  const std::uint8_t b = x ? 1 : 0;
-  fields_.emplace_back(name, make_field(&b, 1, 1));
-}
-void FieldFileWriter::operator()(const std::string& name, double& x) {
-  fields_.emplace_back(name, make_field(&x, 1, 1));
-}
-void FieldFileWriter::operator()(const std::string& name, std::int64_t& x) {
-  fields_.emplace_back(name, make_field(&x, 1, 1));
-}
-void FieldFileWriter::operator()(const std::string& name, std::string& x) {
-  fields_.emplace_back(name, make_field(x.data(), x.size(), 1));
-}
-void FieldFileWriter::operator()(const std::string& name, Eigen::Vector3d& x) {
-  fields_.emplace_back(name, make_field(x.data(), 3, 1));
-}
-void FieldFileWriter::operator()(const std::string& name, Eigen::VectorXd& x) {
-  fields_.emplace_back(name, make_field(x.data(), static_cast<std::uint64_t>(x.size()), 1));
-}
-void FieldFileWriter::operator()(const std::string& name, Eigen::Matrix3Xd& x) {
-  fields_.emplace_back(name, make_field(x.data(), 3, static_cast<std::uint64_t>(x.cols())));
-}
-void FieldFileWriter::operator()(const std::string& name, std::vector<double>& x) {
-  fields_.emplace_back(name, make_field(x.data(), x.size(), 1));
-}
-void FieldFileWriter::operator()(const std::string& name, std::vector<std::int64_t>& x) {
-  fields_.emplace_back(name, make_field(x.data(), x.size(), 1));
-}
-void FieldFileWriter::operator()(const std::string& name, std::vector<std::int32_t>& x) {
-  fields_.emplace_back(name, make_field(x.data(), x.size(), 1));
-}
-void FieldFileWriter::operator()(const std::string& name, std::vector<std::uint8_t>& x) {
-  fields_.emplace_back(name, make_field(x.data(), x.size(), 1));
+void FieldFileWriter::add(const std::string& name, const FieldSpan& span) {
+  const auto [rows, cols] = stored_shape(span.shape, span.count);
+  FieldArray f{span.kind, rows, cols, std::vector<char>(rows * cols * width_of(span.kind))};
+  if (!f.bytes.empty()) {
+    std::memcpy(f.bytes.data(), span.data, f.bytes.size());
+  }
+  fields_.emplace_back(name, std::move(f));
 }
 
 void FieldFileWriter::write(const std::string& path) const {
@@ -230,77 +180,23 @@ const FieldArray& FieldFileReader::take(const std::string& name, Kind kind) cons
   return it->second;
 }
 
-namespace {
-void require_shape(const FieldArray& f, std::uint64_t rows, std::uint64_t cols,
-                   const std::string& path, const std::string& name) {
-  if (f.rows != rows || f.cols != cols) {
-    throw std::runtime_error(path + ": state field " + name + " has the wrong type or shape");
+std::uint64_t FieldFileReader::extent(const std::string& name, FieldKind kind,
+                                      FieldShape shape) const {
+  const FieldArray& f = take(name, kind);
+  const std::uint64_t fixed = shape == FieldShape::scalar ? 1 : 3;
+  const std::uint64_t count = shape == FieldShape::triples ? f.cols : f.rows;
+  const bool free_count = shape == FieldShape::list || shape == FieldShape::triples;
+  if ((!free_count && count != fixed) || stored_shape(shape, count) != std::pair{f.rows, f.cols}) {
+    throw std::runtime_error(path_ + ": state field " + name + " has the wrong type or shape");
   }
+  return count;
 }
-}  // namespace
 
-void FieldFileReader::operator()(const std::string& name, bool& x) {
-  const FieldArray& f = take(name, Kind::u8);
-  require_shape(f, 1, 1, path_, name);
-  std::uint8_t b = 0;
-  copy_out(f, &b);
-  x = b != 0;
-}
-void FieldFileReader::operator()(const std::string& name, double& x) {
-  const FieldArray& f = take(name, Kind::f64);
-  require_shape(f, 1, 1, path_, name);
-  copy_out(f, &x);
-}
-void FieldFileReader::operator()(const std::string& name, std::int64_t& x) {
-  const FieldArray& f = take(name, Kind::i64);
-  require_shape(f, 1, 1, path_, name);
-  copy_out(f, &x);
-}
-void FieldFileReader::operator()(const std::string& name, std::string& x) {
-  const FieldArray& f = take(name, Kind::u8);
-  require_shape(f, f.rows, 1, path_, name);
-  x.assign(f.bytes.begin(), f.bytes.end());
-}
-void FieldFileReader::operator()(const std::string& name, Eigen::Vector3d& x) {
-  const FieldArray& f = take(name, Kind::f64);
-  require_shape(f, 3, 1, path_, name);
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, Eigen::VectorXd& x) {
-  const FieldArray& f = take(name, Kind::f64);
-  require_shape(f, f.rows, 1, path_, name);
-  x.resize(static_cast<Eigen::Index>(f.rows));
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, Eigen::Matrix3Xd& x) {
-  const FieldArray& f = take(name, Kind::f64);
-  require_shape(f, 3, f.cols, path_, name);
-  x.resize(3, static_cast<Eigen::Index>(f.cols));
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, std::vector<double>& x) {
-  const FieldArray& f = take(name, Kind::f64);
-  require_shape(f, f.rows, 1, path_, name);
-  x.resize(f.rows);
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, std::vector<std::int64_t>& x) {
-  const FieldArray& f = take(name, Kind::i64);
-  require_shape(f, f.rows, 1, path_, name);
-  x.resize(f.rows);
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, std::vector<std::int32_t>& x) {
-  const FieldArray& f = take(name, Kind::i32);
-  require_shape(f, f.rows, 1, path_, name);
-  x.resize(f.rows);
-  copy_out(f, x.data());
-}
-void FieldFileReader::operator()(const std::string& name, std::vector<std::uint8_t>& x) {
-  const FieldArray& f = take(name, Kind::u8);
-  require_shape(f, f.rows, 1, path_, name);
-  x.resize(f.rows);
-  copy_out(f, x.data());
+void FieldFileReader::fill(const std::string& name, const FieldSpan& span) const {
+  const FieldArray& f = fields_.at(name);
+  if (!f.bytes.empty()) {
+    std::memcpy(span.data, f.bytes.data(), f.bytes.size());
+  }
 }
 
 }  // namespace jam::core

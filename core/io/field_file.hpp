@@ -11,11 +11,13 @@
 #include <utility>
 #include <vector>
 
+#include "io/field_span.hpp"
+
 namespace jam::core {
 
 /// One stored array: element type, shape (rows × cols, column-major) and raw bytes.
 struct FieldArray {
-  enum class Kind : std::uint8_t { f64 = 1, i64 = 2, i32 = 3, u8 = 4 };
+  using Kind = FieldKind;
   Kind kind{};
   std::uint64_t rows = 0, cols = 0;
   std::vector<char> bytes;
@@ -24,17 +26,13 @@ struct FieldArray {
 /// Collects visited fields and writes them atomically (temporary file, fsync, rename).
 class FieldFileWriter {
  public:
-  void operator()(const std::string& name, bool& x);
-  void operator()(const std::string& name, double& x);
-  void operator()(const std::string& name, std::int64_t& x);
-  void operator()(const std::string& name, std::string& x);
-  void operator()(const std::string& name, Eigen::Vector3d& x);
-  void operator()(const std::string& name, Eigen::VectorXd& x);
-  void operator()(const std::string& name, Eigen::Matrix3Xd& x);
-  void operator()(const std::string& name, std::vector<double>& x);
-  void operator()(const std::string& name, std::vector<std::int64_t>& x);
-  void operator()(const std::string& name, std::vector<std::int32_t>& x);
-  void operator()(const std::string& name, std::vector<std::uint8_t>& x);
+  /// Visits one field (the types of field_span.hpp).
+  template <class T>
+  void operator()(const std::string& name, T& x) {
+    write_field(*this, name, x);
+  }
+  /// Keeps a copy of the field's bytes under name.
+  void add(const std::string& name, const FieldSpan& span);
   /// Throws std::runtime_error naming the path on failure.
   void write(const std::string& path) const;
 
@@ -47,23 +45,21 @@ class FieldFileWriter {
 class FieldFileReader {
  public:
   explicit FieldFileReader(std::string path);
-  void operator()(const std::string& name, bool& x);
-  void operator()(const std::string& name, double& x);
-  void operator()(const std::string& name, std::int64_t& x);
-  void operator()(const std::string& name, std::string& x);
-  void operator()(const std::string& name, Eigen::Vector3d& x);
-  void operator()(const std::string& name, Eigen::VectorXd& x);
-  void operator()(const std::string& name, Eigen::Matrix3Xd& x);
-  void operator()(const std::string& name, std::vector<double>& x);
-  void operator()(const std::string& name, std::vector<std::int64_t>& x);
-  void operator()(const std::string& name, std::vector<std::int32_t>& x);
-  void operator()(const std::string& name, std::vector<std::uint8_t>& x);
+  /// Fills one visited field (the types of field_span.hpp) from the field of that name.
+  template <class T>
+  void operator()(const std::string& name, T& x) {
+    read_field(*this, name, x);
+  }
+  /// The stored field's count (elements, or columns of triples) once its kind and shape match.
+  std::uint64_t extent(const std::string& name, FieldKind kind, FieldShape shape) const;
+  /// Copies the stored field into span (sized by extent).
+  void fill(const std::string& name, const FieldSpan& span) const;
   const std::string& path() const { return path_; }
   /// True when the file holds a field of this name.
   bool has(const std::string& name) const { return fields_.contains(name); }
 
  private:
-  const FieldArray& take(const std::string& name, FieldArray::Kind kind) const;
+  const FieldArray& take(const std::string& name, FieldKind kind) const;
   std::string path_;
   std::map<std::string, FieldArray> fields_;
 };

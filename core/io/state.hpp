@@ -9,13 +9,14 @@
 #include "health/health_limits.hpp"
 #include "material/material.hpp"
 #include "neighbor/neighbor_list.hpp"
+#include "particles/particles.hpp"
 
 namespace jam::core {
 
 /// Every field of a saved simulation. Forces are not state: each step recomputes them.
 /// visit() names each field once, so every format (the binary file here, HDF5 in the campaign
 /// store) writes the same list.
-struct State {
+struct State : GrainFields {
   Material material;
   double time_step = 0.0;         ///< [s]
   bool forced_time_step = false;  ///< the step was allowed above the stable limit
@@ -26,9 +27,7 @@ struct State {
   Eigen::Vector3d strain = Eigen::Vector3d::Zero();             ///< true strain, compression +
   Eigen::Vector3d strain_rate = Eigen::Vector3d::Zero();        ///< [1/s], compression +
 
-  Eigen::Matrix3Xd position, velocity, spin;  ///< [m], [m/s] at t−Δt/2, [rad/s] at t−Δt/2
-  Eigen::VectorXd radius, mass;               ///< [m], [kg]
-  std::vector<std::int64_t> id;
+  // position, velocity, spin, radius, mass, id: GrainFields
 
   NeighborList::Snapshot neighbors;  ///< pairs, images, tangential springs [N], build reference
 

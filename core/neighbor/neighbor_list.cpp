@@ -77,7 +77,7 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
       particles.position(a, i) = cell.wrap(particles.position(a, i), a);
     }
   }
-  const double range = largest_contact_distance_ + skin_;
+  const double range = largest_contact_distance_ + saved_.skin;
 
   std::vector<std::int32_t> new_of_old(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -91,8 +91,9 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
       new_of_old[static_cast<std::size_t>(order[k])] = static_cast<std::int32_t>(k);
     }
   }
-  const auto carried = built_ ? carry_springs(row_start_, partner_, tangential_spring_, new_of_old)
-                              : std::vector<std::vector<CarriedSpring>>(n);
+  const auto carried =
+      built_ ? carry_springs(saved_.row_start, saved_.partner, saved_.tangential_spring, new_of_old)
+             : std::vector<std::vector<CarriedSpring>>(n);
 
   const CellList grid(particles.position, lengths, range);
   std::vector<std::vector<std::int32_t>> stencils(grid.bin_start().size() - 1);
@@ -100,9 +101,9 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
     stencils[b] = grid.stencil(static_cast<std::int32_t>(b));
   }
 
-  row_start_.assign(n + 1, 0);
-  partner_.clear();
-  image_.clear();
+  saved_.row_start.assign(n + 1, 0);
+  saved_.partner.clear();
+  saved_.image.clear();
   std::vector<std::pair<std::int32_t, ImageCode>> row;
   const Eigen::Vector3d half = 0.5 * lengths;
   for (std::size_t i = 0; i < n; ++i) {
@@ -128,7 +129,7 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
           r[a] += s * lengths[a];
           code = 3 * code + (s + 1);
         }
-        const double reach = particles.radius[ie] + particles.radius[j] + skin_;
+        const double reach = particles.radius[ie] + particles.radius[j] + saved_.skin;
         if (r.squaredNorm() < reach * reach) {
           row.emplace_back(j, static_cast<ImageCode>(code));
         }
@@ -136,28 +137,29 @@ void NeighborList::build(Particles& particles, const PeriodicCell& cell, bool sp
     }
     std::sort(row.begin(), row.end());
     for (const auto& [j, code] : row) {
-      partner_.push_back(j);
-      image_.push_back(code);
+      saved_.partner.push_back(j);
+      saved_.image.push_back(code);
     }
-    row_start_[i + 1] = static_cast<std::int32_t>(partner_.size());
+    saved_.row_start[i + 1] = static_cast<std::int32_t>(saved_.partner.size());
   }
 
-  tangential_spring_ = Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(partner_.size()));
+  saved_.tangential_spring =
+      Eigen::Matrix3Xd::Zero(3, static_cast<Eigen::Index>(saved_.partner.size()));
   for (std::size_t i = 0; i < n; ++i) {
     for (const CarriedSpring& c : carried[i]) {
-      const auto first = partner_.begin() + row_start_[i];
-      const auto last = partner_.begin() + row_start_[i + 1];
+      const auto first = saved_.partner.begin() + saved_.row_start[i];
+      const auto last = saved_.partner.begin() + saved_.row_start[i + 1];
       const auto hit = std::lower_bound(first, last, c.partner);
       if (hit != last && *hit == c.partner) {
-        tangential_spring_.col(hit - partner_.begin()) = c.spring;
+        saved_.tangential_spring.col(hit - saved_.partner.begin()) = c.spring;
       }
     }
   }
 
-  build_position_ = particles.position;
-  build_lengths_ = lengths;
-  displacement_bound_ = 0.0;
-  ++build_count_;
+  saved_.build_position = particles.position;
+  saved_.build_lengths = lengths;
+  saved_.displacement_bound = 0.0;
+  ++saved_.build_count;
   built_ = true;
 }
 
@@ -165,17 +167,17 @@ double NeighborList::rebuild_margin(const PeriodicCell& cell) const {
   // An unlisted pair had |r0| ≥ R_i+R_j+skin. Now |r| ≥ f_min·|r0| − |u_i| − |u_j| with f the
   // per-axis stretch since the build and u the non-affine displacements, so contact is impossible
   // while 2·u_max < f_min·skin − max(0, 1 − f_min)·(R_i+R_j).
-  const double stretch = cell.lengths().cwiseQuotient(build_lengths_).minCoeff();
-  return stretch * skin_ - std::max(0.0, 1.0 - stretch) * largest_contact_distance_;
+  const double stretch = cell.lengths().cwiseQuotient(saved_.build_lengths).minCoeff();
+  return stretch * saved_.skin - std::max(0.0, 1.0 - stretch) * largest_contact_distance_;
 }
 
 double NeighborList::exact_largest_displacement(const Particles& particles,
                                                 const PeriodicCell& cell) const {
-  const Eigen::Vector3d stretch = cell.lengths().cwiseQuotient(build_lengths_);
+  const Eigen::Vector3d stretch = cell.lengths().cwiseQuotient(saved_.build_lengths);
   double largest_squared = 0.0;
   for (Eigen::Index i = 0; i < particles.position.cols(); ++i) {
     const Eigen::Vector3d u =
-        particles.position.col(i) - stretch.cwiseProduct(build_position_.col(i));
+        particles.position.col(i) - stretch.cwiseProduct(saved_.build_position.col(i));
     largest_squared = std::max(largest_squared, u.squaredNorm());
   }
   return std::sqrt(largest_squared);
@@ -186,38 +188,29 @@ bool NeighborList::needs_rebuild(const Particles& particles, const PeriodicCell&
     return true;
   }
   const double margin = rebuild_margin(cell);
-  if (2.0 * displacement_bound_ < margin) {
+  if (2.0 * saved_.displacement_bound < margin) {
     return false;
   }
   const double exact = exact_largest_displacement(particles, cell);
   if (2.0 * exact < margin) {
-    displacement_bound_ = exact;
+    saved_.displacement_bound = exact;
     return false;
   }
   return true;
 }
 
 void NeighborList::advance_bound(double largest_displacement, const Eigen::Vector3d& scale) {
-  displacement_bound_ = displacement_bound_ * scale.maxCoeff() + largest_displacement;
+  saved_.displacement_bound = saved_.displacement_bound * scale.maxCoeff() + largest_displacement;
 }
 
 NeighborList::Snapshot NeighborList::snapshot() const {
-  return {skin_,          row_start_,          partner_,
-          image_,         tangential_spring_,  build_position_,
-          build_lengths_, displacement_bound_, build_count_};
+  return saved_;
 }
 
 NeighborList NeighborList::from_snapshot(const Snapshot& s, const Particles& particles) {
   NeighborList list(s.skin);
   list.set_contact_distances(particles);
-  list.row_start_ = s.row_start;
-  list.partner_ = s.partner;
-  list.image_ = s.image;
-  list.tangential_spring_ = s.tangential_spring;
-  list.build_position_ = s.build_position;
-  list.build_lengths_ = s.build_lengths;
-  list.displacement_bound_ = s.displacement_bound;
-  list.build_count_ = s.build_count;
+  list.saved_ = s;
   list.built_ = !s.row_start.empty();
   return list;
 }

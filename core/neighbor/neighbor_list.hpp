@@ -27,7 +27,7 @@ class NeighborList {
  public:
   NeighborList() = default;
   /// A list with the given skin [m] (extra range beyond R_i + R_j).
-  explicit NeighborList(double skin) : skin_(skin) {}
+  explicit NeighborList(double skin) { saved_.skin = skin; }
 
   /// Wraps positions into the cell, optionally reorders the grains along the cell-list bins
   /// (better memory locality), rebuilds the pairs and carries each surviving pair's tangential
@@ -43,23 +43,23 @@ class NeighborList {
   void advance_bound(double largest_displacement, const Eigen::Vector3d& scale);
 
   /// Twice the largest list range, 2·(2·R_max + skin) [m]: the shortest side allowed.
-  double minimum_side() const { return 2.0 * (largest_contact_distance_ + skin_); }
-  double skin() const { return skin_; }
-  std::int64_t pair_count() const { return static_cast<std::int64_t>(partner_.size()); }
-  std::int64_t build_count() const { return build_count_; }
+  double minimum_side() const { return 2.0 * (largest_contact_distance_ + saved_.skin); }
+  double skin() const { return saved_.skin; }
+  std::int64_t pair_count() const { return static_cast<std::int64_t>(saved_.partner.size()); }
+  std::int64_t build_count() const { return saved_.build_count; }
 
   // Compressed rows: partners of grain i are partner()[row_start()[i] .. row_start()[i+1]).
-  const std::vector<std::int32_t>& row_start() const { return row_start_; }
-  const std::vector<std::int32_t>& partner() const { return partner_; }
-  const std::vector<ImageCode>& image() const { return image_; }
+  const std::vector<std::int32_t>& row_start() const { return saved_.row_start; }
+  const std::vector<std::int32_t>& partner() const { return saved_.partner; }
+  const std::vector<ImageCode>& image() const { return saved_.image; }
   /// Positions [m] and cell side lengths [m] at the last build.
-  const Eigen::Matrix3Xd& build_position() const { return build_position_; }
-  const Eigen::Vector3d& build_lengths() const { return build_lengths_; }
+  const Eigen::Matrix3Xd& build_position() const { return saved_.build_position; }
+  const Eigen::Vector3d& build_lengths() const { return saved_.build_lengths; }
   /// Elastic tangential force on grain i of each pair (the stored spring f_te) [N].
-  Eigen::Matrix3Xd& tangential_spring() { return tangential_spring_; }
-  const Eigen::Matrix3Xd& tangential_spring() const { return tangential_spring_; }
+  Eigen::Matrix3Xd& tangential_spring() { return saved_.tangential_spring; }
+  const Eigen::Matrix3Xd& tangential_spring() const { return saved_.tangential_spring; }
   /// Forgets all contact history (friction switched off).
-  void clear_history() { tangential_spring_.setZero(); }
+  void clear_history() { saved_.tangential_spring.setZero(); }
 
   /// Everything needed to continue bit for bit, for saving and restoring.
   struct Snapshot {
@@ -80,15 +80,8 @@ class NeighborList {
   double exact_largest_displacement(const Particles& particles, const PeriodicCell& cell) const;
   void set_contact_distances(const Particles& particles);
 
-  double skin_ = 0.0;
+  Snapshot saved_;                         // the pairs and what a restored run needs of them
   double largest_contact_distance_ = 0.0;  // max R_i + R_j
-  std::vector<std::int32_t> row_start_, partner_;
-  std::vector<ImageCode> image_;
-  Eigen::Matrix3Xd tangential_spring_;
-  Eigen::Matrix3Xd build_position_;
-  Eigen::Vector3d build_lengths_ = Eigen::Vector3d::Zero();
-  double displacement_bound_ = 0.0;
-  std::int64_t build_count_ = 0;
   bool built_ = false;
 };
 

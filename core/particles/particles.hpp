@@ -11,19 +11,26 @@
 
 namespace jam::core {
 
-/// Per-grain state. Velocities are the fluctuating part (lab velocity minus the affine field of the
-/// cell, SPEC §2) at the half step t−Δt/2 of the leapfrog scheme; spins likewise.
-struct Particles {
+/// The per-grain fields a saved state carries (State) and a running simulation (Particles) share,
+/// so that saving and restoring copy them as one. Velocities are the fluctuating part (lab
+/// velocity minus the affine field of the cell, SPEC §2) at the half step t−Δt/2 of the leapfrog
+/// scheme; spins likewise.
+struct GrainFields {
   Eigen::Matrix3Xd position;  ///< centre [m], in the cell's frame [0, L) after each neighbour build
   Eigen::Matrix3Xd velocity;  ///< fluctuating velocity [m/s]
   Eigen::Matrix3Xd spin;      ///< angular velocity [rad/s]
-  Eigen::Matrix3Xd force;     ///< net contact force [N] of the last force evaluation
-  Eigen::Matrix3Xd torque;    ///< net contact torque [N·m] of the last force evaluation
   Eigen::VectorXd radius;     ///< [m]
   Eigen::VectorXd mass;       ///< [kg]
+  std::vector<std::int64_t> id;  ///< stable identity; storage order may change (spatial sort)
+};
+
+/// Per-grain state of a running simulation: the saved fields, and what each step derives from
+/// them (forces, torques, inverses).
+struct Particles : GrainFields {
+  Eigen::Matrix3Xd force;           ///< net contact force [N] of the last force evaluation
+  Eigen::Matrix3Xd torque;          ///< net contact torque [N·m] of the last force evaluation
   Eigen::VectorXd inverse_mass;     ///< 1/m [1/kg]
   Eigen::VectorXd inverse_inertia;  ///< 1/I with I = 0.4·m·R² (solid sphere) [1/(kg·m²)]
-  std::vector<std::int64_t> id;     ///< stable identity; storage order may change (spatial sort)
 
   /// Number of grains.
   std::int64_t size() const { return position.cols(); }

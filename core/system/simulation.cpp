@@ -54,12 +54,7 @@ Simulation::Simulation(const State& state)
   state.validate();
   material_.validate("state material");
   cell_.set_strain_rate(state.strain_rate);
-  particles_.position = state.position;
-  particles_.velocity = state.velocity;
-  particles_.spin = state.spin;
-  particles_.radius = state.radius;
-  particles_.mass = state.mass;
-  particles_.id = state.id;
+  static_cast<GrainFields&>(particles_) = state;
   particles_.force = Eigen::Matrix3Xd::Zero(3, particles_.size());
   particles_.torque = Eigen::Matrix3Xd::Zero(3, particles_.size());
   particles_.update_inverses();
@@ -78,12 +73,7 @@ State Simulation::save() const {
   s.reference_lengths = cell_.reference_lengths();
   s.strain = cell_.strain();
   s.strain_rate = cell_.strain_rate();
-  s.position = particles_.position;
-  s.velocity = particles_.velocity;
-  s.spin = particles_.spin;
-  s.radius = particles_.radius;
-  s.mass = particles_.mass;
-  s.id = particles_.id;
+  static_cast<GrainFields&>(s) = particles_;
   s.neighbors = neighbors_.snapshot();
   s.step = step_;
   s.time = time_;

@@ -4,6 +4,7 @@ foreach(area fit jamming critical envelope export)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   add_executable(test_analysis_${area} ${sources})
   target_link_libraries(test_analysis_${area} PRIVATE jam::analysis GTest::gtest_main)
+  target_include_directories(test_analysis_${area} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(test_analysis_${area} TEST_PREFIX "analysis." DISCOVERY_TIMEOUT 60)
 endforeach()
 

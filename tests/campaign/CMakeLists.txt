@@ -26,46 +26,27 @@ endforeach()
 add_executable(store_digest support/store_digest.cpp)
 target_link_libraries(store_digest PRIVATE jam::campaign)
 
+# The campaign engine's shell tests: run/SCRIPT BIN_FOLDER campaigns/CAMPAIGN, under mpirun.
+function(campaign_run_test name script campaign timeout)
+  add_test(NAME campaign.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/${script} ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign})
+  set_tests_properties(campaign.${name} PROPERTIES TIMEOUT ${timeout} LABELS mpi)
+endfunction()
+
 # Two ranks under mpirun: ranks do not change the numbers, SIGKILL and SIGUSR1 resume bit for
 # bit, a foreign store is refused, a damaged one rebuilt.
-add_test(NAME campaign.resume_kill_and_ranks
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/resume_test.sh $<TARGET_FILE:jamcampaign>
-                 $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.resume_kill_and_ranks PROPERTIES TIMEOUT 240 LABELS mpi)
-
+campaign_run_test(resume_kill_and_ranks resume_test.sh tiny.json 240)
 # The failure path: a blow-up is recorded with its reason, its dependants fail, the rest runs.
-add_test(NAME campaign.failed_jobs_are_recorded
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/failure_test.sh $<TARGET_FILE:jamcampaign>
-                 $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/failing.json)
-set_tests_properties(campaign.failed_jobs_are_recorded PROPERTIES TIMEOUT 120 LABELS mpi)
-
+campaign_run_test(failed_jobs_are_recorded failure_test.sh failing.json 120)
 # What is not a store of this campaign is refused (status 2), untouched, nothing written beside it.
-add_test(NAME campaign.foreign_paths_are_refused
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/refusal_test.sh $<TARGET_FILE:jamcampaign>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.foreign_paths_are_refused PROPERTIES TIMEOUT 240 LABELS mpi)
-
+campaign_run_test(foreign_paths_are_refused refusal_test.sh tiny.json 240)
 # The lock is on the resolved store path: a symbolic link or ".." cannot make two masters.
-add_test(NAME campaign.lock_holds_for_every_spelling
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/lock_test.sh $<TARGET_FILE:jamcampaign>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.lock_holds_for_every_spelling PROPERTIES TIMEOUT 120 LABELS mpi)
-
+campaign_run_test(lock_holds_for_every_spelling lock_test.sh tiny.json 120)
 # Damaged checkpoints and results are set aside and their jobs run again: the same numbers.
-add_test(NAME campaign.damaged_job_files_heal
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/heal_test.sh $<TARGET_FILE:jamcampaign>
-                 $<TARGET_FILE:store_digest> ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.damaged_job_files_heal PROPERTIES TIMEOUT 180 LABELS mpi)
-
+campaign_run_test(damaged_job_files_heal heal_test.sh tiny.json 180)
 # Exit statuses: usage errors 2 in every binary, SIGINT/SIGTERM 3 (one rank, jamcampaign-mpirun),
 # another campaign's store refused with 2 and no MPI_Abort.
-add_test(NAME campaign.exit_statuses
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/exit_status_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.exit_statuses PROPERTIES TIMEOUT 300 LABELS mpi)
-
+campaign_run_test(exit_statuses exit_status_test.sh tiny.json 300)
 # Watching a run: jamcampaign --status on a running, a stopped and a complete campaign.
-add_test(NAME campaign.status_of_a_running_campaign
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run/status_test.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/tiny.json)
-set_tests_properties(campaign.status_of_a_running_campaign PROPERTIES TIMEOUT 240 LABELS mpi)
+campaign_run_test(status_of_a_running_campaign status_test.sh tiny.json 240)

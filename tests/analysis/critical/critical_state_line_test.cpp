@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
+
+#include "support/gaussian_noise.hpp"
 
 namespace jam::analysis {
 namespace {
@@ -21,12 +22,11 @@ struct States {
 
 States states(double noise) {
   States s;
-  std::mt19937_64 engine(11);
-  std::normal_distribution<double> gauss(0.0, noise);
+  test::GaussianNoise gauss(noise, 11);
   for (int k = 0; k < 12; ++k) {
     const double p = 1e-4 * std::pow(200.0, k / 11.0);
     s.pressure.push_back(p);
-    s.phi.push_back(critical_state_solid_fraction(truth, p) + (noise > 0 ? gauss(engine) : 0.0));
+    s.phi.push_back(critical_state_solid_fraction(truth, p) + gauss());
   }
   return s;
 }

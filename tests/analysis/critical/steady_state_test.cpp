@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
+
+#include "support/gaussian_noise.hpp"
 
 namespace jam::analysis {
 namespace {
@@ -22,11 +23,10 @@ std::vector<double> strain() {
 
 // x = scale·(1 − exp(−ε/0.03))·(1 + trend·(ε − 0.3) + noise): a rise to a plateau by ε ≈ 0.15.
 std::vector<double> series(double scale, double trend, double noise, std::uint64_t seed) {
-  std::mt19937_64 engine(seed);
-  std::normal_distribution<double> gauss(0.0, noise);
+  test::GaussianNoise gauss(noise, seed);
   std::vector<double> x;
   for (double e : strain()) {
-    x.push_back(scale * (1.0 - std::exp(-e / 0.03)) * (1.0 + trend * (e - 0.3) + gauss(engine)));
+    x.push_back(scale * (1.0 - std::exp(-e / 0.03)) * (1.0 + trend * (e - 0.3) + gauss()));
   }
   return x;
 }

@@ -6,10 +6,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 
 #include "envelope/octahedral_plane.hpp"
+
+#include "support/gaussian_noise.hpp"
 
 namespace jam::analysis {
 namespace {
@@ -27,15 +28,13 @@ const Case cases[] = {{FailureCriterion::mohr_coulomb, std::sin(21.0 * pi / 180.
 // 20 critical states on the envelope, b spread over [0, 1] and p' over 1e-4 … 0.02, with
 // relative noise on the radius.
 std::vector<Eigen::Vector3d> states(const Case& c, double noise, std::uint64_t seed = 5) {
-  std::mt19937_64 engine(seed);
-  std::normal_distribution<double> gauss(0.0, noise);
+  test::GaussianNoise gauss(noise, seed);
   std::vector<Eigen::Vector3d> out;
   for (int k = 0; k < 20; ++k) {
     const double b = k / 19.0;
     const double theta = std::atan(std::sqrt(3.0) * b / (2.0 - b));
     const double p = 1e-4 * std::pow(200.0, k % 7 / 6.0);
-    const double r =
-        envelope_radius(c.criterion, c.constant, theta) * (1.0 + (noise > 0 ? gauss(engine) : 0.0));
+    const double r = envelope_radius(c.criterion, c.constant, theta) * (1.0 + gauss());
     out.push_back(p * principal_stress_ratios(r, theta));
   }
   return out;

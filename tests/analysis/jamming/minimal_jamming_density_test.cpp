@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
+
+#include "support/gaussian_noise.hpp"
 
 namespace jam::analysis {
 namespace {
@@ -22,13 +23,11 @@ struct Campaign {
 
 Campaign campaign(double noise) {
   Campaign c;
-  std::mt19937_64 engine(42);
-  std::normal_distribution<double> gauss(0.0, noise);
+  test::GaussianNoise gauss(noise, 42);
   for (int i = 0; i <= 60; ++i) {
     const double phi_0 = 0.45 + 0.003 * i;
     c.phi_0.push_back(phi_0);
-    c.phi_j.push_back(plateau + rise * std::max(0.0, phi_0 - knee) +
-                      (noise > 0 ? gauss(engine) : 0));
+    c.phi_j.push_back(plateau + rise * std::max(0.0, phi_0 - knee) + gauss());
   }
   return c;
 }

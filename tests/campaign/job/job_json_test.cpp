@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "common/message_of.hpp"
 #include "job/job_json.hpp"
 
 using jam::campaign::JobSpecError;
@@ -34,12 +35,7 @@ json valid_job() {
 
 // The message of the JobSpecError the description raises ("" when it parses).
 std::string error_of(const json& description) {
-  try {
-    parse_job(description, "job.json");
-  } catch (const JobSpecError& e) {
-    return e.what();
-  }
-  return "";
+  return jam::test::message_of<JobSpecError>([&] { parse_job(description, "job.json"); });
 }
 
 }  // namespace

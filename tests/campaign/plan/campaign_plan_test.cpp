@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <map>
 
+#include "common/message_of.hpp"
+
 namespace jam::campaign {
 namespace {
 
@@ -29,12 +31,7 @@ json campaign_with(const json& sets) {
 }
 
 std::string error_of(const json& campaign) {
-  try {
-    plan_campaign(campaign, "c.json");
-  } catch (const CampaignSpecError& e) {
-    return e.what();
-  }
-  return "";
+  return jam::test::message_of<CampaignSpecError>([&] { plan_campaign(campaign, "c.json"); });
 }
 
 TEST(CampaignPlan, LinearSweepEndpointsAndSeedsDiffer) {

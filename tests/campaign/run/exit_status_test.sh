@@ -41,10 +41,7 @@ interrupt() {
   "$@" "$campaign" --store "$name.h5" --checkpoint-seconds 0.1 > "$name.log" 2>&1 &
   leader=$!
   set +m
-  for wait in $(seq 1 600); do
-    compgen -G "$name.h5.jobs/*.jobstate" > /dev/null && break
-    sleep 0.05
-  done
+  wait_for_checkpoint "$name.h5"
   kill "-$signal" "$leader"
   wait "$leader"; status=$?
   [ "$status" -eq 3 ] || fail "SIG$signal to $* gave status $status, not 3: $(tail -5 "$name.log")"

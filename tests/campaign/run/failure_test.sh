@@ -2,14 +2,8 @@
 # A job that fails (a numerical blow-up) is recorded as failed with its reason and no numbers,
 # the job that starts from it fails too, the good job is done, the summary lists the failures,
 # the exit status is 1, and running again changes nothing.
-# Usage: failure_test.sh JAMCAMPAIGN STORE_DIGEST CAMPAIGN.json
-set -u
-jamcampaign=$(realpath "$1") digest=$(realpath "$2") campaign=$(realpath "$3")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+# Usage: failure_test.sh BIN_FOLDER CAMPAIGN.json
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store failing.h5 > run.log 2>&1
 status=$?
 [ "$status" -eq 1 ] || fail "exit status $status, not 1: $(tail -5 run.log)"

@@ -4,14 +4,8 @@
 #     from its start;
 #  2. a finished job's .result that later jobs start from, damaged, is set aside and that job
 #     runs again before them.
-# Usage: heal_test.sh JAMCAMPAIGN STORE_DIGEST CAMPAIGN.json
-set -u
-jamcampaign=$(realpath "$1") digest=$(realpath "$2") campaign=$(realpath "$3")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+# Usage: heal_test.sh BIN_FOLDER CAMPAIGN.json
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 flip_byte() {  # flip one bit of the byte in the middle of a file
   local size offset byte
   size=$(stat -c %s "$1"); offset=$((size / 2))

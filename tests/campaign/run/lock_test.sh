@@ -2,13 +2,8 @@
 # The store's lock holds whatever spelling reaches the store: while one jamcampaign runs on
 # real.h5, a second one given a symbolic link to it, or a path through "..", stops with status 4
 # and leaves the first alone; the link is still a link afterwards.
-# Usage: lock_test.sh JAMCAMPAIGN CAMPAIGN.json
-set -u
-jamcampaign=$(realpath "$1") campaign=$(realpath "$2")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
+# Usage: lock_test.sh BIN_FOLDER CAMPAIGN.json
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 fail() { [ -n "${first:-}" ] && kill -CONT "$first" 2>/dev/null; echo "FAIL: $*"; exit 1; }
 mkdir sub other
 "$jamcampaign" "$campaign" --store sub/real.h5 > first.log 2>&1 &

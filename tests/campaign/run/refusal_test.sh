@@ -4,14 +4,8 @@
 # a folder, a device, a FIFO (which must not hang), a plain HDF5 file; with 1 rank and 2.
 # Options that are not finite numbers > 0 are refused (status 2); a folder the process may not
 # write stops the run (status 4) with the system's reason; 1e999 is named with its place.
-# Usage: refusal_test.sh JAMCAMPAIGN CAMPAIGN.json
-set -u
-jamcampaign=$(realpath "$1") campaign=$(realpath "$2")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+# Usage: refusal_test.sh BIN_FOLDER CAMPAIGN.json
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 cp "$campaign" tiny.json
 echo "my notes" > notes.txt
 mkdir folder && echo "kept" > folder/inside.txt

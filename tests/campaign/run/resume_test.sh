@@ -5,14 +5,8 @@
 #     gives the same numbers as an uninterrupted run;
 #  3. SIGUSR1 makes every rank checkpoint and exit with status 3; the same command finishes it;
 #  4. a store of another campaign is refused (status 2), and a damaged store is rebuilt.
-# Usage: resume_test.sh JAMCAMPAIGN STORE_DIGEST CAMPAIGN.json
-set -u
-jamcampaign=$(realpath "$1") digest=$(realpath "$2") campaign=$(realpath "$3")
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+# Usage: resume_test.sh BIN_FOLDER CAMPAIGN.json
+source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 mpi() { mpirun -n "$1" --oversubscribe "${@:2}"; }
 # SIGKILL to every process of the run's session: mpirun and its ranks (which Open MPI puts in
 # process groups of their own). Ranks that survive their launcher would stop by themselves
@@ -73,10 +67,7 @@ setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store signalled.
   --checkpoint-seconds 0.1 > signalled.log 2>&1 &
 leader=$!
 # Signal once a job is under way (it has written a checkpoint).
-for wait in $(seq 1 100); do
-  compgen -G "signalled.h5.jobs/*.jobstate" > /dev/null && break
-  sleep 0.05
-done
+wait_for_checkpoint "signalled.h5"
 kill -USR1 "$leader"
 wait "$leader"; status=$?
 [ "$status" -eq 3 ] || fail "SIGUSR1 gave status $status, not 3: $(tail -5 signalled.log)"

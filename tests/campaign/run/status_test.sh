@@ -9,10 +9,7 @@ status() { "$bin/jamcampaign" --status store.h5 > status.log 2>&1 || fail "--sta
 "$bin/jamcampaign-mpirun" 2 "$campaign" --store store.h5 --status-seconds 0.2 \
   --checkpoint-seconds 0.1 > run.log 2>&1 &
 leader=$!
-for wait in $(seq 1 600); do
-  compgen -G "store.h5.jobs/*.jobstate" > /dev/null && break
-  sleep 0.05
-done
+wait_for_checkpoint "store.h5"
 sleep 0.3
 status
 cat status.log

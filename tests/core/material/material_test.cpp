@@ -112,46 +112,40 @@ TEST(Material, CriticalTimeStepUsesTheSmallestGrain) {
             std::numeric_limits<double>::infinity());
 }
 
-// validate() must reject each bad field and name it.
-void expect_rejected(const Material& m, const std::string& field) {
+// validate() must reject a material whose field (of the given name) is bad, and name it.
+void expect_rejected(double Material::*field, const std::string& name, double bad) {
+  Material m;
+  m.*field = bad;
   try {
     m.validate("material");
-    ADD_FAILURE() << "validate() accepted a bad " << field;
+    ADD_FAILURE() << "validate() accepted " << name << " = " << bad;
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("material." + field), std::string::npos)
-        << "message does not name " << field << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find("material." + name), std::string::npos)
+        << "message does not name " << name << ": " << e.what();
   }
 }
 
 TEST(Material, ValidateRejectsBadFieldsNamingThem) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
+  struct Field {
+    double Material::*member;
+    const char* name;
+  };
   for (double bad : {0.0, -1.0e-4, nan, inf}) {
-    Material m;
-    m.diameter = bad;
-    expect_rejected(m, "diameter");
-    m = Material{};
-    m.density = bad;
-    expect_rejected(m, "density");
-    m = Material{};
-    m.young_modulus = bad;
-    expect_rejected(m, "young_modulus");
-    m = Material{};
-    m.stiffness_ratio = bad;
-    expect_rejected(m, "stiffness_ratio");
+    for (const Field f :
+         {Field{&Material::diameter, "diameter"}, Field{&Material::density, "density"},
+          Field{&Material::young_modulus, "young_modulus"},
+          Field{&Material::stiffness_ratio, "stiffness_ratio"}}) {
+      expect_rejected(f.member, f.name, bad);
+    }
   }
   for (double bad : {-0.1, 1.0, 1.5, nan}) {
-    Material m;
-    m.normal_damping = bad;
-    expect_rejected(m, "normal_damping");
-    m = Material{};
-    m.tangential_damping = bad;
-    expect_rejected(m, "tangential_damping");
+    expect_rejected(&Material::normal_damping, "normal_damping", bad);
+    expect_rejected(&Material::tangential_damping, "tangential_damping", bad);
   }
   for (double bad : {-0.5, nan, inf}) {
-    Material m;
-    m.friction = bad;
-    expect_rejected(m, "friction");
+    expect_rejected(&Material::friction, "friction", bad);
   }
   // The prefix says where the material came from.
   Material m;

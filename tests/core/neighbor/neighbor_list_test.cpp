@@ -209,57 +209,60 @@ TEST(NeighborList, NeedsRebuildNeverMissesANewContact) {
   }
 }
 
-TEST(NeighborList, ApproachingPairAndAffineCompressionTriggerARebuildBeforeContact) {
+// Two grains on a line along x from x0 [m], their surfaces 1.001 skins apart (just outside the
+// list range), listed in a cube of side 6 D.
+struct PairOutsideTheList {
+  PeriodicCell cell;
+  Particles particles;
+  NeighborList list;
+};
+
+PairOutsideTheList pair_outside_the_list(double x0, double skin) {
+  Eigen::Matrix3Xd c(3, 2);
+  c.col(0) = Eigen::Vector3d(x0, 3.0 * D, 3.0 * D);
+  c.col(1) = c.col(0) + Eigen::Vector3d(D + 1.001 * skin, 0.0, 0.0);
+  PairOutsideTheList pair{PeriodicCell(Eigen::Vector3d::Constant(6.0 * D)),
+                          Particles::at_rest(c, kMaterial), NeighborList(skin)};
+  pair.list.build(pair.particles, pair.cell, true);
+  return pair;
+}
+
+TEST(NeighborList, AnApproachingPairTriggersARebuildBeforeContact) {
   const double skin = 0.05 * D;
-  const Eigen::Vector3d l0 = Eigen::Vector3d::Constant(6.0 * D);
-  // (a) Two grains just outside the list range, approaching head-on.
-  {
-    PeriodicCell cell(l0);
-    Eigen::Matrix3Xd c(3, 2);
-    c.col(0) = Eigen::Vector3d(2.0 * D, 3.0 * D, 3.0 * D);
-    c.col(1) = c.col(0) + Eigen::Vector3d(D + 1.001 * skin, 0.0, 0.0);
-    Particles p = Particles::at_rest(c, kMaterial);
-    NeighborList list(skin);
-    list.build(p, cell, true);
-    ASSERT_EQ(list.pair_count(), 0);
-    const auto index = test::index_by_id(p);
-    const double step = 1.0e-3 * skin;
-    bool asked = false;
-    for (int s = 0; s < 2000 && !asked; ++s) {
-      p.position(0, index.at(0)) += step;
-      p.position(0, index.at(1)) -= step;
-      list.advance_bound(step, Eigen::Vector3d::Ones());
-      asked = list.needs_rebuild(p, cell);
-      const double gap = (p.position.col(index.at(1)) - p.position.col(index.at(0))).norm() - D;
-      ASSERT_TRUE(asked || gap > 0.0) << "contact at step " << s << " without a rebuild";
-    }
-    EXPECT_TRUE(asked);
+  auto [cell, p, list] = pair_outside_the_list(2.0 * D, skin);
+  ASSERT_EQ(list.pair_count(), 0);
+  const auto index = test::index_by_id(p);
+  const double step = 1.0e-3 * skin;
+  bool asked = false;
+  for (int s = 0; s < 2000 && !asked; ++s) {
+    p.position(0, index.at(0)) += step;
+    p.position(0, index.at(1)) -= step;
+    list.advance_bound(step, Eigen::Vector3d::Ones());
+    asked = list.needs_rebuild(p, cell);
+    const double gap = (p.position.col(index.at(1)) - p.position.col(index.at(0))).norm() - D;
+    ASSERT_TRUE(asked || gap > 0.0) << "contact at step " << s << " without a rebuild";
   }
-  // (b) The same pair at rest, brought together only by compressing the cell along x.
-  {
-    PeriodicCell cell(l0);
-    Eigen::Matrix3Xd c(3, 2);
-    c.col(0) = Eigen::Vector3d(1.0 * D, 3.0 * D, 3.0 * D);
-    c.col(1) = c.col(0) + Eigen::Vector3d(D + 1.001 * skin, 0.0, 0.0);
-    Particles p = Particles::at_rest(c, kMaterial);
-    NeighborList list(skin);
-    list.build(p, cell, true);
-    ASSERT_EQ(list.pair_count(), 0);
-    cell.set_strain_rate(Eigen::Vector3d(1.0, 0.0, 0.0));
-    bool asked = false;
-    for (int s = 0; s < 100000 && !asked; ++s) {
-      const Eigen::Vector3d scale = cell.advance(1.0e-6, list.minimum_side());
-      for (Eigen::Index i = 0; i < 2; ++i) {
-        p.position.col(i) = scale.cwiseProduct(p.position.col(i));
-      }
-      list.advance_bound(0.0, scale);
-      asked = list.needs_rebuild(p, cell);
-      const double gap =
-          test::minimum_image(p.position.col(1) - p.position.col(0), cell.lengths()).norm() - D;
-      ASSERT_TRUE(asked || gap > 0.0) << "contact at step " << s << " without a rebuild";
+  EXPECT_TRUE(asked);
+}
+
+// The same pair at rest, brought together only by compressing the cell along x.
+TEST(NeighborList, AnAffineCompressionTriggersARebuildBeforeContact) {
+  auto [cell, p, list] = pair_outside_the_list(1.0 * D, 0.05 * D);
+  ASSERT_EQ(list.pair_count(), 0);
+  cell.set_strain_rate(Eigen::Vector3d(1.0, 0.0, 0.0));
+  bool asked = false;
+  for (int s = 0; s < 100000 && !asked; ++s) {
+    const Eigen::Vector3d scale = cell.advance(1.0e-6, list.minimum_side());
+    for (Eigen::Index i = 0; i < 2; ++i) {
+      p.position.col(i) = scale.cwiseProduct(p.position.col(i));
     }
-    EXPECT_TRUE(asked);
+    list.advance_bound(0.0, scale);
+    asked = list.needs_rebuild(p, cell);
+    const double gap =
+        test::minimum_image(p.position.col(1) - p.position.col(0), cell.lengths()).norm() - D;
+    ASSERT_TRUE(asked || gap > 0.0) << "contact at step " << s << " without a rebuild";
   }
+  EXPECT_TRUE(asked);
 }
 
 TEST(NeighborList, BuildRejectsNonFinitePositionsAndTooSmallCells) {

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <set>
 
+#include "common/message_of.hpp"
 #include "io/state_file.hpp"
 #include "protocol/job_runner.hpp"
 #include "protocol/job_state_file.hpp"
@@ -132,13 +133,8 @@ TEST(JobRunner, ANonFiniteRecordedValueFailsTheJobAndIsNeverRecorded) {
   job.material.young_modulus = 1e300;
   job.stages = {InsertStage{0.6, kSide, 3}, quick_relax(0.0, 2000)};
   JobRunner runner(job);
-  try {
-    runner.run_to_end();
-    FAIL() << "a job recording non-finite numbers finished";
-  } catch (const NumericalBlowUp& e) {
-    EXPECT_NE(std::string(e.what()).find("non-finite recorded value"), std::string::npos)
-        << e.what();
-  }
+  const std::string message = jam::test::message_of<NumericalBlowUp>([&] { runner.run_to_end(); });
+  EXPECT_NE(message.find("non-finite recorded value"), std::string::npos) << message;
   EXPECT_FALSE(runner.finished());
   for (const Row& row : runner.result().rows) {
     EXPECT_EQ(first_non_finite(row), nullptr);
@@ -151,14 +147,9 @@ TEST(JobRunner, AJobRecordingMoreRowsThanItsLimitFailsWithTheNumbers) {
   job.recording.max_rows = 20;
   job.stages = {InsertStage{0.5, kSide, 5}, quick_relax(0.0, 20000)};
   JobRunner runner(job);
-  try {
-    runner.run_to_end();
-    FAIL() << "the row limit was not enforced";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("more than recording.max_rows = 20 rows"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string message =
+      jam::test::message_of<std::runtime_error>([&] { runner.run_to_end(); });
+  EXPECT_NE(message.find("more than recording.max_rows = 20 rows"), std::string::npos) << message;
   EXPECT_EQ(runner.result().rows.size(), 20u);
 }
 
