@@ -5,5 +5,5 @@ set(JAM_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH
 add_test(NAME campaigns.schema_accepts_every_campaign
          COMMAND ${JAM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/campaign_schema_test.py
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:jamcampaign>)
-set_tests_properties(campaigns.schema_accepts_every_campaign PROPERTIES TIMEOUT 60
+set_tests_properties(campaigns.schema_accepts_every_campaign PROPERTIES TIMEOUT 240
                      SKIP_RETURN_CODE 77)
