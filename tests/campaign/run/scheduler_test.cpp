@@ -34,6 +34,18 @@ TEST(Scheduler, LongestReadyFirstAndDependenciesWait) {
   EXPECT_EQ(s.done(), 1u);
 }
 
+TEST(Scheduler, WhatRemainsCountsThePendingAndRunningJobs) {
+  const CampaignPlan plan = plan_of_five();
+  Scheduler s(plan, std::vector<JobStatus>(5, JobStatus::pending));
+  const std::vector<double> cost = {1, 2, 4, 8, 16};
+  EXPECT_EQ(s.remaining(cost), 31.0);
+  EXPECT_EQ(s.next(), 1u);  // running: still to finish
+  EXPECT_EQ(s.remaining(cost), 31.0);
+  s.finish(1, JobStatus::done);
+  EXPECT_EQ(s.remaining(cost), 29.0);
+  EXPECT_EQ(s.remaining_particle_steps(), 100.0 * (10 + 20 + 50 + 40));
+}
+
 TEST(Scheduler, FailureBlocksDependants) {
   const CampaignPlan plan = plan_of_five();
   Scheduler s(plan, std::vector<JobStatus>(5, JobStatus::pending));
