@@ -100,13 +100,11 @@ std::vector<BlockedJob> Scheduler::take_blocked() {
 }
 
 double Scheduler::remaining_particle_steps() const {
-  double total = 0.0;
-  for (std::size_t k = 0; k < state_.size(); ++k) {
-    if (state_[k] == State::pending || state_[k] == State::running) {
-      total += particle_steps(plan_.jobs[k]);
-    }
+  std::vector<double> cost(plan_.jobs.size());
+  for (std::size_t k = 0; k < cost.size(); ++k) {
+    cost[k] = particle_steps(plan_.jobs[k]);
   }
-  return total;
+  return remaining(cost);
 }
 
 double Scheduler::remaining(const std::vector<double>& cost) const {

@@ -10,7 +10,6 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
 namespace jam::core {
 

@@ -19,7 +19,6 @@ struct AtomLine {
   double diameter = 0.0, density = 0.0;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), spin = Eigen::Vector3d::Zero();
-  bool has_velocity = false;
 };
 
 // The text before a '#' comment, and the comment (without '#').
@@ -199,7 +198,6 @@ void DataFileReader::velocity_line(const std::vector<std::string>& w) {
   }
   atom->second.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
   atom->second.spin = Eigen::Vector3d(v[3], v[4], v[5]);
-  atom->second.has_velocity = true;
   ++velocities_;
 }
 

@@ -20,8 +20,7 @@ AnalysedStore store(const std::string& name, double phi_j, double seconds) {
   s.analysis.store_path = name + ".h5";
   s.analysis.campaign_name = name;
   s.analysis.compressions = {compression("compression", 0, phi_j, true, 0.52)};
-  s.cost_by_set["compression"].core_seconds = s.cost_by_set["compression"].worker_seconds =
-      seconds;
+  s.cost_by_set["compression"].core_seconds = s.cost_by_set["compression"].worker_seconds = seconds;
   return s;
 }
 

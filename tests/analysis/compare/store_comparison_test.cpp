@@ -22,8 +22,7 @@ AnalysedStore store(const std::string& name, double phi_j_0, double phi_j_1, dou
                              compression("compression", 1, phi_j_1, true, 0.58)};
   s.analysis.phi_jm.phi_jm = phi_j_0;
   s.analysis.phi_jm.standard_error = 0.001;
-  s.cost_by_set["compression"].core_seconds = s.cost_by_set["compression"].worker_seconds =
-      seconds;
+  s.cost_by_set["compression"].core_seconds = s.cost_by_set["compression"].worker_seconds = seconds;
   s.seed = 2021;
   return s;
 }
