@@ -11,6 +11,8 @@ KNOB is one of:
   relax_cap         max_steps of every relaxation, also those after an isotropic stage
   force_ratio       force_ratio of every relaxation (the equilibrium criterion)
   strain_interval   recording.strain_interval of the defaults and of every set
+  check_interval    check_interval of every relaxation and shear stage [steps] (the equilibrium
+                    and stationarity checks; the isotropic stages' target checks keep theirs)
 
 Each variant keeps the base campaign's seed, so every job draws the same specimen as in the base
 (a paired comparison: the difference of an answer is the knob's effect, not seed scatter). It is
@@ -27,7 +29,7 @@ import pathlib
 import sys
 
 KNOBS = ("time_step", "compression_rate", "shear_rate", "side", "relax_cap", "force_ratio",
-         "strain_interval")
+         "strain_interval", "check_interval")
 
 
 def relaxations(stage):
@@ -58,6 +60,10 @@ def apply(campaign, knob, level):
                 stage["shear"]["axial_rate"] = level
             elif knob == "side" and "insert" in stage:
                 stage["insert"]["side"] = level
+            elif knob == "check_interval":
+                for checked in [*relaxations(stage), stage.get("shear")]:
+                    if checked is not None:
+                        checked["check_interval"] = int(level)
             elif knob in ("relax_cap", "force_ratio"):
                 key = "max_steps" if knob == "relax_cap" else "force_ratio"
                 for relax in relaxations(stage):

@@ -10,47 +10,19 @@ namespace jam::core {
 
 namespace {
 
-/// One grain's 6×6 sum of its contacts for one kind of coefficient (springs or dashpots), kept as
-/// its translation block, rotation block and the vector w of the coupling block −[w]×.
-struct GrainBlocks {
-  Eigen::Matrix3d translation = Eigen::Matrix3d::Zero();  ///< Σ k_n·nnᵀ + k_t·(I − nnᵀ)
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();     ///< Σ k_t·a²·(I − nnᵀ)
-  Eigen::Vector3d coupling = Eigen::Vector3d::Zero();     ///< Σ k_t·a·n, n towards the partner
-  std::int64_t contacts = 0;
-
-  void add(const Eigen::Vector3d& n, double normal, double tangential, double arm) {
-    const Eigen::Matrix3d nn = n * n.transpose();
-    const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - nn;
-    translation += normal * nn + tangential * across;
-    rotation += tangential * arm * arm * across;
-    coupling += tangential * arm * n;
-    ++contacts;
+/// Largest eigenvalue of a symmetric 3×3 matrix, or (not exact) an upper bound of it in a few
+/// flops: with μ = tr/3 the eigenvalues' deviations from μ sum to zero, so the largest is at most
+/// √(2/3)·‖m − μI‖_F (at most a third above the eigenvalue).
+double largest(const Eigen::Matrix3d& m, bool exact) {
+  if (exact) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(m, Eigen::EigenvaluesOnly);
+    return std::max(solver.eigenvalues()(2), 0.0);
   }
-
-  /// Upper bound of λ_max(M^-½ G M^-½) for the grain of mass m [kg] and inertia I [kg·m²]: the
-  /// largest eigenvalue of [[‖A‖/m, |w|/√(mI)], [|w|/√(mI), ‖B‖/I]].
-  double largest_eigenvalue_bound(double mass, double inertia, bool exact_blocks) const {
-    const double a = largest(translation, exact_blocks) / mass;
-    const double b = largest(rotation, exact_blocks) / inertia;
-    const double c = coupling.norm() / std::sqrt(mass * inertia);
-    const double mean = 0.5 * (a + b), half_gap = 0.5 * (a - b);
-    return mean + std::sqrt(half_gap * half_gap + c * c);
-  }
-
-  /// Largest eigenvalue of a symmetric 3×3 matrix, or (not exact) an upper bound of it in a few
-  /// flops: with μ = tr/3 the eigenvalues' deviations from μ sum to zero, so the largest is at
-  /// most √(2/3)·‖m − μI‖_F (at most a third above the eigenvalue).
-  static double largest(const Eigen::Matrix3d& m, bool exact) {
-    if (exact) {
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-      solver.computeDirect(m, Eigen::EigenvaluesOnly);
-      return std::max(solver.eigenvalues()(2), 0.0);
-    }
-    const double mean = m.trace() / 3.0;
-    const double spread = (m - mean * Eigen::Matrix3d::Identity()).squaredNorm();
-    return std::max(mean + std::sqrt(2.0 / 3.0 * spread), 0.0);
-  }
-};
+  const double mean = m.trace() / 3.0;
+  const double spread = (m - mean * Eigen::Matrix3d::Identity()).squaredNorm();
+  return std::max(mean + std::sqrt(2.0 / 3.0 * spread), 0.0);
+}
 
 Eigen::Vector3d minimum_image(Eigen::Vector3d d, const Eigen::Vector3d& lengths) {
   for (int k = 0; k < 3; ++k) {
@@ -89,17 +61,48 @@ PackingTimeStep limit_of(const std::vector<GrainBlocks>& stiffness,
 
 }  // namespace
 
+void GrainBlocks::add(const Eigen::Vector3d& n, double normal, double tangential, double arm) {
+  const Eigen::Matrix3d nn = n * n.transpose();
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - nn;
+  translation += normal * nn + tangential * across;
+  rotation += tangential * arm * arm * across;
+  coupling += tangential * arm * n;
+  ++contacts;
+}
+
+// The largest eigenvalue of [[‖A‖/m, |w|/√(mI)], [|w|/√(mI), ‖B‖/I]].
+double GrainBlocks::largest_eigenvalue_bound(double mass, double inertia, bool exact_blocks) const {
+  const double a = largest(translation, exact_blocks) / mass;
+  const double b = largest(rotation, exact_blocks) / inertia;
+  const double c = coupling.norm() / std::sqrt(mass * inertia);
+  const double mean = 0.5 * (a + b), half_gap = 0.5 * (a - b);
+  return mean + std::sqrt(half_gap * half_gap + c * c);
+}
+
 PackingTimeStep packing_time_step(
     const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
     const Eigen::Vector3d& lengths,
     const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
     double exact_below) {
+  PackingTimeStepWork work;
+  return packing_time_step(material, particles, positions, lengths, contacts, with_friction,
+                           exact_below, work);
+}
+
+PackingTimeStep packing_time_step(
+    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
+    const Eigen::Vector3d& lengths,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
+    double exact_below, PackingTimeStepWork& work) {
   if (contacts.empty()) {
     return PackingTimeStep{};
   }
   const auto n = static_cast<std::size_t>(particles.size());
   const bool damped = material.normal_damping > 0.0 || material.tangential_damping > 0.0;
-  std::vector<GrainBlocks> stiffness(n), damping(damped ? n : 0);
+  std::vector<GrainBlocks>& stiffness = work.stiffness;
+  std::vector<GrainBlocks>& damping = work.damping;
+  stiffness.assign(n, GrainBlocks{});
+  damping.assign(damped ? n : 0, GrainBlocks{});
   for (const auto& [g, b] : contacts) {
     const double rg = particles.radius[g], rb = particles.radius[b];
     const PairConstants pc = pair_constants(material, rg, rb, particles.mass[g], particles.mass[b]);
@@ -123,6 +126,14 @@ std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::M
                                                                   const Eigen::Vector3d& lengths,
                                                                   const NeighborList& list) {
   std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  touching_pairs(positions, radius, lengths, list, pairs);
+  return pairs;
+}
+
+void touching_pairs(const Eigen::Matrix3Xd& positions, const Eigen::VectorXd& radius,
+                    const Eigen::Vector3d& lengths, const NeighborList& list,
+                    std::vector<std::pair<std::int32_t, std::int32_t>>& pairs) {
+  pairs.clear();
   const auto& row_start = list.row_start();
   const auto& partner = list.partner();
   for (std::int32_t g = 0; g + 1 < static_cast<std::int32_t>(row_start.size()); ++g) {
@@ -135,7 +146,6 @@ std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::M
       }
     }
   }
-  return pairs;
 }
 
 }  // namespace jam::core

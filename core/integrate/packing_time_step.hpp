@@ -14,6 +14,7 @@
 /// grain with many contacts it is lower. The 6×6 eigenvalue is bounded through its translation,
 /// rotation and coupling blocks, so the bound never exceeds the true limit.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -24,6 +25,31 @@
 #include "particles/particles.hpp"
 
 namespace jam::core {
+
+/// One grain's 6×6 sum of its contacts for one kind of coefficient (springs [N/m] or dashpots
+/// [N·s/m]), kept as its translation block, rotation block and the vector w of the coupling
+/// block −[w]×; n is the unit normal from the grain towards its partner, a the lever arm [m].
+struct GrainBlocks {
+  Eigen::Matrix3d translation = Eigen::Matrix3d::Zero();  ///< Σ k_n·nnᵀ + k_t·(I − nnᵀ)
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();     ///< Σ k_t·a²·(I − nnᵀ)
+  Eigen::Vector3d coupling = Eigen::Vector3d::Zero();     ///< Σ k_t·a·n
+  std::int64_t contacts = 0;
+
+  /// Adds a contact of normal n, normal and tangential coefficients and lever arm [m].
+  void add(const Eigen::Vector3d& n, double normal, double tangential, double arm);
+  /// Upper bound of λ_max(M^-½ G M^-½) [1/s² for springs, 1/s for dashpots] for a grain of mass
+  /// [kg] and inertia [kg·m²]; each block's eigenvalue exact, or bounded in a few flops.
+  double largest_eigenvalue_bound(double mass, double inertia, bool exact_blocks) const;
+};
+
+/// The storage packing_time_step works in. A caller that computes the limit at every neighbour
+/// rebuild keeps one, so that no call allocates (and faults in) fresh memory: for 8000 grains
+/// the blocks are 2.8 MB, which otherwise cost as much as the rest of the bound.
+struct PackingTimeStepWork {
+  std::vector<std::pair<std::int32_t, std::int32_t>> contacts;  ///< touching pairs (touching_pairs)
+  std::vector<GrainBlocks> stiffness;                           ///< springs of each grain
+  std::vector<GrainBlocks> damping;                             ///< dashpots (damped materials)
+};
 
 /// The packing's stable step and the grain that sets it.
 struct PackingTimeStep {
@@ -45,6 +71,13 @@ PackingTimeStep packing_time_step(
     const Eigen::Vector3d& lengths,
     const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
     double exact_below = std::numeric_limits<double>::infinity());
+/// The same limit, computed in work's blocks (its contacts member is not read; the result does
+/// not depend on what work held before).
+PackingTimeStep packing_time_step(
+    const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
+    const Eigen::Vector3d& lengths,
+    const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
+    double exact_below, PackingTimeStepWork& work);
 
 /// Pairs of the list whose grains of the given radii [m] overlap at positions [m] in a cuboid of
 /// side lengths [m] (storage indices, g < b), by the minimum image.
@@ -52,5 +85,9 @@ std::vector<std::pair<std::int32_t, std::int32_t>> touching_pairs(const Eigen::M
                                                                   const Eigen::VectorXd& radius,
                                                                   const Eigen::Vector3d& lengths,
                                                                   const NeighborList& list);
+/// The same pairs, written into pairs (cleared first; its capacity is kept).
+void touching_pairs(const Eigen::Matrix3Xd& positions, const Eigen::VectorXd& radius,
+                    const Eigen::Vector3d& lengths, const NeighborList& list,
+                    std::vector<std::pair<std::int32_t, std::int32_t>>& pairs);
 
 }  // namespace jam::core

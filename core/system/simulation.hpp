@@ -99,6 +99,7 @@ class Simulation {
   double time_step_ = 0.0;
   bool forced_time_step_ = false;
   PackingTimeStep packing_time_step_;
+  PackingTimeStepWork packing_work_;  ///< reused at every rebuild; not part of the state
   bool spatial_sort_ = true;
   HealthMonitor health_;
   std::int64_t step_ = 0;

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "contact/contact_law.hpp"
@@ -137,31 +138,42 @@ TEST(PackingTimeStep, IsThePairLimitOfBothModesForAnIsolatedPair) {
   EXPECT_TRUE(std::isinf(packing_time_step(material, p, p.position, lengths, {}, true).limit));
 }
 
+struct RandomPacking {
+  Particles particles;
+  Pairs contacts;
+};
+
+// n overlapping grains of diameters 0.8–1.2 D at random in the cube, and their touching pairs.
+RandomPacking random_packing(std::mt19937_64& rng, int n, const Eigen::Vector3d& lengths,
+                             const Material& material) {
+  std::uniform_real_distribution<double> size(0.8, 1.2);
+  Eigen::Matrix3Xd centres(3, n);
+  Eigen::VectorXd radii(n);
+  for (int i = 0; i < n; ++i) {
+    centres.col(i) = test::random_point(rng, lengths);
+    radii[i] = 0.5 * test::kDiameter * size(rng);
+  }
+  RandomPacking packing{Particles::at_rest(centres, radii, material), {}};
+  const Particles& p = packing.particles;
+  for (int g = 0; g < n; ++g) {
+    for (int b = g + 1; b < n; ++b) {
+      const double gap = test::minimum_image(p.position.col(b) - p.position.col(g), lengths).norm();
+      if (gap < p.radius[g] + p.radius[b])
+        packing.contacts.emplace_back(g, b);
+    }
+  }
+  return packing;
+}
+
 TEST(PackingTimeStep, NeverExceedsTheTrueLimitOfADenseRandomPacking) {
   std::mt19937_64 rng(7);
   const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(2.6 * test::kDiameter);
-  std::uniform_real_distribution<double> size(0.8, 1.2);
   for (const bool friction : {false, true}) {
     for (const double damping : {0.0, 0.2}) {
       Material material;
       material.normal_damping = material.tangential_damping = damping;
       const int n = 24;  // φ ≈ 0.7 of overlapping random grains
-      Eigen::Matrix3Xd centres(3, n);
-      Eigen::VectorXd radii(n);
-      for (int i = 0; i < n; ++i) {
-        centres.col(i) = test::random_point(rng, lengths);
-        radii[i] = 0.5 * test::kDiameter * size(rng);
-      }
-      const Particles p = Particles::at_rest(centres, radii, material);
-      Pairs contacts;
-      for (int g = 0; g < n; ++g) {
-        for (int b = g + 1; b < n; ++b) {
-          const double gap =
-              test::minimum_image(p.position.col(b) - p.position.col(g), lengths).norm();
-          if (gap < p.radius[g] + p.radius[b])
-            contacts.emplace_back(g, b);
-        }
-      }
+      const auto [p, contacts] = random_packing(rng, n, lengths, material);
       ASSERT_GT(contacts.size(), 2u * n);  // Z > 4
       const PackingTimeStep bound =
           packing_time_step(material, p, p.position, lengths, contacts, friction);
@@ -174,6 +186,39 @@ TEST(PackingTimeStep, NeverExceedsTheTrueLimitOfADenseRandomPacking) {
       EXPECT_LE(bound.limit, exact) << "friction " << friction << ", damping " << damping;
       EXPECT_GE(bound.limit, 0.4 * exact) << "friction " << friction << ", damping " << damping;
       EXPECT_GE(bound.contacts, 6);
+    }
+  }
+}
+
+// The work a simulation keeps from one rebuild to the next carries nothing over: a larger damped
+// packing, then a smaller undamped one, then the first again give what fresh work gives.
+TEST(PackingTimeStep, ReusedWorkGivesWhatFreshWorkGives) {
+  std::mt19937_64 rng(11);
+  const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(2.6 * test::kDiameter);
+  const Eigen::Vector3d small_lengths = Eigen::Vector3d::Constant(2.0 * test::kDiameter);
+  Material damped, undamped;
+  damped.normal_damping = damped.tangential_damping = 0.2;
+  undamped.normal_damping = undamped.tangential_damping = 0.0;
+  const RandomPacking large = random_packing(rng, 24, lengths, damped);
+  const RandomPacking small = random_packing(rng, 12, small_lengths, undamped);  // φ ≈ 0.8
+  struct Case {
+    const Material* material;
+    const RandomPacking* packing;
+    Eigen::Vector3d lengths;
+  };
+  PackingTimeStepWork work;
+  for (const Case& c : {Case{&damped, &large, lengths}, Case{&undamped, &small, small_lengths},
+                        Case{&damped, &large, lengths}}) {
+    const Particles& p = c.packing->particles;
+    for (const double exact_below : {0.0, std::numeric_limits<double>::infinity()}) {
+      const PackingTimeStep fresh = packing_time_step(*c.material, p, p.position, c.lengths,
+                                                      c.packing->contacts, true, exact_below);
+      const PackingTimeStep reused = packing_time_step(
+          *c.material, p, p.position, c.lengths, c.packing->contacts, true, exact_below, work);
+      EXPECT_EQ(reused.limit, fresh.limit);
+      EXPECT_EQ(reused.grain, fresh.grain);
+      EXPECT_EQ(reused.contacts, fresh.contacts);
+      EXPECT_TRUE(std::isfinite(fresh.limit));
     }
   }
 }
