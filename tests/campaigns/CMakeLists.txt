@@ -7,3 +7,9 @@ add_test(NAME campaigns.schema_accepts_every_campaign
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:jamcampaign>)
 set_tests_properties(campaigns.schema_accepts_every_campaign PROPERTIES TIMEOUT 240
                      SKIP_RETURN_CODE 77)
+
+# campaigns/studies/make_variants.py: every knob changes what it governs and nothing else.
+add_test(NAME campaigns.studies.make_variants_changes_only_its_knob
+         COMMAND ${JAM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/studies/make_variants_test.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaigns.studies.make_variants_changes_only_its_knob PROPERTIES TIMEOUT 120)
