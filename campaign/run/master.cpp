@@ -216,7 +216,12 @@ Progress Master::progress(bool running) const {
   const double measured_over_model = p.throughput_measured && model_seconds_done_ > 0.0
                                          ? busy_seconds_ / model_seconds_done_
                                          : 1.0;
-  p.seconds_left = schedule_.remaining(model_seconds_) * measured_over_model / workers_;
+  std::vector<double> job_seconds(model_seconds_.size());
+  for (std::size_t k = 0; k < job_seconds.size(); ++k) {
+    job_seconds[k] = model_seconds_[k] * measured_over_model;
+  }
+  p.seconds_left =
+      seconds_left(schedule_.remaining(job_seconds), job_seconds, running_, p.updated, workers_);
   return p;
 }
 

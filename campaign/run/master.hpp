@@ -62,7 +62,8 @@ class Master {
   double started_ = unix_seconds();
   double particle_steps_ = 0.0, busy_seconds_ = 0.0;
   /// The cost model's [s] of each job, and its sum over the jobs done this run (busy_seconds_
-  /// measured them): the time left is the model's for the jobs left, scaled by the two's ratio.
+  /// measured them): the time left is the model's for the jobs left, scaled by the two's ratio,
+  /// less what the running jobs have run (seconds_left).
   std::vector<double> model_seconds_;
   double model_seconds_done_ = 0.0;
   std::chrono::steady_clock::time_point last_status_ = std::chrono::steady_clock::now();

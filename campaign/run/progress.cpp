@@ -1,5 +1,7 @@
 #include "run/progress.hpp"
 
+#include <algorithm>
+
 #include <chrono>
 
 namespace jam::campaign {
@@ -19,9 +21,17 @@ Progress progress_from_json(const nlohmann::json& j) {
   return j.get<Progress>();
 }
 
+double seconds_left(double seconds_not_done, const std::vector<double>& job_seconds,
+                    const std::vector<RunningJob>& running, double now, int workers) {
+  double left = seconds_not_done;
+  for (const RunningJob& r : running) {
+    left -= std::clamp(now - r.since, 0.0, job_seconds.at(r.job));
+  }
+  return std::max(left, 0.0) / std::max(workers, 1);
+}
+
 double unix_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 std::string local_time(double seconds) {

@@ -25,25 +25,32 @@ struct Progress {
   std::string campaign, hash, host;
   long pid = 0;
   int workers = 1;
-  bool running = true;          ///< false once the master has stopped (interrupted)
-  double started = 0.0;         ///< this run's start [s since 1970]
-  double updated = 0.0;         ///< this snapshot [s since 1970]
-  double status_seconds = 60.0; ///< the interval at which the master refreshes it [s]
+  bool running = true;           ///< false once the master has stopped (interrupted)
+  double started = 0.0;          ///< this run's start [s since 1970]
+  double updated = 0.0;          ///< this snapshot [s since 1970]
+  double status_seconds = 60.0;  ///< the interval at which the master refreshes it [s]
   std::size_t jobs = 0, done = 0, running_jobs = 0, failed = 0, remaining = 0;
   std::vector<RunningJob> running_list;
   std::vector<std::string> failures;  ///< "job 12 (dense 3): reason"
   double particle_steps_this_run = 0.0;
-  double worker_seconds_this_run = 0.0;       ///< wall time of the jobs that ended [s]
-  double particle_steps_per_second = 0.0;     ///< per worker: measured this run, else assumed
+  double worker_seconds_this_run = 0.0;    ///< wall time of the jobs that ended [s]
+  double particle_steps_per_second = 0.0;  ///< per worker: measured this run, else assumed
   bool throughput_measured = false;
-  double remaining_particle_steps = 0.0;      ///< estimated, pending and running jobs
-  double seconds_left = 0.0;                  ///< estimated wall time to the end [s]
+  double remaining_particle_steps = 0.0;  ///< estimated, pending and running jobs
+  double seconds_left = 0.0;              ///< estimated wall time to the end [s]
 };
 
 /// The snapshot as JSON: one key per field, by its name.
 nlohmann::json progress_json(const Progress& progress);
 /// Throws nlohmann::json::exception when a field is missing or of the wrong type.
 Progress progress_from_json(const nlohmann::json& j);
+
+/// Estimated wall time to a campaign's end [s]: the jobs not yet done take their estimates
+/// (job_seconds[k], one worker's seconds, already scaled to this machine), less the time each
+/// running job has run between its hand-out and now [s since 1970] (a job past its estimate
+/// counts as ending now), shared among the workers.
+double seconds_left(double seconds_not_done, const std::vector<double>& job_seconds,
+                    const std::vector<RunningJob>& running, double now, int workers);
 
 /// Seconds since 1970, now.
 double unix_seconds();

@@ -42,6 +42,22 @@ TEST(Progress, ASnapshotWithoutItsCountsIsRefused) {
   EXPECT_THROW(progress_from_json(j), nlohmann::json::exception);
 }
 
+// The time left counts down while jobs run, not only when one ends: 100 s of jobs not done (two
+// running, estimated 40 s and 10 s), 25 s after the first and 15 s after the second was handed
+// out, leave 100 − 25 − 10 = 65 worker-seconds; two workers share them.
+TEST(Progress, TheTimeLeftCountsDownWhileJobsRun) {
+  const std::vector<double> job_seconds = {40.0, 10.0, 50.0};
+  const double now = 1.8e9;
+  const std::vector<RunningJob> running = {{0, "job 0", 0, now - 25.0},
+                                           {1, "job 1", 1, now - 15.0}};
+  EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, running, now, 1), 65.0);
+  EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, running, now, 2), 32.5);
+  EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, {}, now, 2), 50.0);
+  // A clock that went back counts nothing run; the estimate never goes below zero.
+  EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, {{2, "job 2", 0, now + 5.0}}, now, 1), 100.0);
+  EXPECT_DOUBLE_EQ(seconds_left(5.0, job_seconds, running, now, 1), 0.0);
+}
+
 TEST(Progress, LocalTimeIsADateAndATime) {
   const std::string t = local_time(unix_seconds());
   ASSERT_EQ(t.size(), 19u);
