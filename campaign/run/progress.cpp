@@ -1,7 +1,6 @@
 #include "run/progress.hpp"
 
 #include <algorithm>
-
 #include <chrono>
 
 namespace jam::campaign {
@@ -23,11 +22,13 @@ Progress progress_from_json(const nlohmann::json& j) {
 
 double seconds_left(double seconds_not_done, const std::vector<double>& job_seconds,
                     const std::vector<RunningJob>& running, double now, int workers) {
-  double left = seconds_not_done;
+  double left = seconds_not_done, longest_running = 0.0;
   for (const RunningJob& r : running) {
-    left -= std::clamp(now - r.since, 0.0, job_seconds.at(r.job));
+    const double run = std::clamp(now - r.since, 0.0, job_seconds.at(r.job));
+    left -= run;
+    longest_running = std::max(longest_running, job_seconds.at(r.job) - run);
   }
-  return std::max(left, 0.0) / std::max(workers, 1);
+  return std::max(std::max(left, 0.0) / std::max(workers, 1), longest_running);
 }
 
 double unix_seconds() {

@@ -45,10 +45,12 @@ nlohmann::json progress_json(const Progress& progress);
 /// Throws nlohmann::json::exception when a field is missing or of the wrong type.
 Progress progress_from_json(const nlohmann::json& j);
 
-/// Estimated wall time to a campaign's end [s]: the jobs not yet done take their estimates
-/// (job_seconds[k], one worker's seconds, already scaled to this machine), less the time each
-/// running job has run between its hand-out and now [s since 1970] (a job past its estimate
-/// counts as ending now), shared among the workers.
+/// Estimated wall time to a campaign's end [s]. seconds_not_done is the sum of job_seconds (one
+/// worker's seconds per job, already scaled to this machine) over the pending and running jobs;
+/// each running job's time between its hand-out and now [s since 1970] is taken off (a job past
+/// its estimate counts as ending now), and the rest is shared among the workers, but never ends
+/// before the running job with the most left. Throws std::out_of_range for a running job that
+/// job_seconds does not have.
 double seconds_left(double seconds_not_done, const std::vector<double>& job_seconds,
                     const std::vector<RunningJob>& running, double now, int workers);
 

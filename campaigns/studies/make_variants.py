@@ -84,6 +84,9 @@ def keep_sets(campaign, names, path):
     campaign["sets"] = [s for s in campaign["sets"] if s["name"] in wanted]
 
 
+INTEGER_KNOBS = ("relax_cap", "check_interval")  # counts of steps
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -94,6 +97,10 @@ def main():
     parser.add_argument("--sets", help="comma-separated set names to keep")
     parser.add_argument("--label", help="the name of the kept sets in the variant's name")
     args = parser.parse_args()
+    if args.knob in INTEGER_KNOBS:
+        bad = [level for level in args.levels if not (level.is_integer() and level >= 1)]
+        if bad:
+            sys.exit(f"{args.knob}: expected a whole number of steps >= 1, got {bad[0]:g}")
     base = json.loads(args.base.read_text())
     prefix = base["name"]
     if args.sets:

@@ -33,7 +33,7 @@ struct GrainBlocks {
   Eigen::Matrix3d translation = Eigen::Matrix3d::Zero();  ///< Σ k_n·nnᵀ + k_t·(I − nnᵀ)
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Zero();     ///< Σ k_t·a²·(I − nnᵀ)
   Eigen::Vector3d coupling = Eigen::Vector3d::Zero();     ///< Σ k_t·a·n
-  std::int64_t contacts = 0;
+  std::int64_t contacts = 0;                              ///< contacts added
 
   /// Adds a contact of normal n, normal and tangential coefficients and lever arm [m].
   void add(const Eigen::Vector3d& n, double normal, double tangential, double arm);
@@ -42,13 +42,12 @@ struct GrainBlocks {
   double largest_eigenvalue_bound(double mass, double inertia, bool exact_blocks) const;
 };
 
-/// The storage packing_time_step works in. A caller that computes the limit at every neighbour
-/// rebuild keeps one, so that no call allocates (and faults in) fresh memory: for 8000 grains
-/// the blocks are 2.8 MB, which otherwise cost as much as the rest of the bound.
+/// The grains' blocks packing_time_step works in (public only so that a caller can keep them). A
+/// caller that computes the limit at every neighbour rebuild keeps one, so that no call
+/// allocates and faults in fresh memory (2.8 MB for 8000 grains; docs/physics.md gives its cost).
 struct PackingTimeStepWork {
-  std::vector<std::pair<std::int32_t, std::int32_t>> contacts;  ///< touching pairs (touching_pairs)
-  std::vector<GrainBlocks> stiffness;                           ///< springs of each grain
-  std::vector<GrainBlocks> damping;                             ///< dashpots (damped materials)
+  std::vector<GrainBlocks> stiffness;  ///< springs of each grain
+  std::vector<GrainBlocks> damping;    ///< dashpots of each grain (damped materials)
 };
 
 /// The packing's stable step and the grain that sets it.
@@ -71,8 +70,7 @@ PackingTimeStep packing_time_step(
     const Eigen::Vector3d& lengths,
     const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts, bool with_friction,
     double exact_below = std::numeric_limits<double>::infinity());
-/// The same limit, computed in work's blocks (its contacts member is not read; the result does
-/// not depend on what work held before).
+/// The same limit, computed in work's blocks (the result does not depend on what they held).
 PackingTimeStep packing_time_step(
     const Material& material, const Particles& particles, const Eigen::Matrix3Xd& positions,
     const Eigen::Vector3d& lengths,

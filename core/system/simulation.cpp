@@ -117,10 +117,10 @@ void Simulation::update_time_step() {
     const auto& lengths = neighbors_.build_lengths();
     // Exact eigenvalues only where the cheap bound would lower the step: above it, the exact
     // (higher) limit would change nothing.
-    touching_pairs(at, particles_.radius, lengths, neighbors_, packing_work_.contacts);
-    packing_time_step_ = jam::core::packing_time_step(
-        material_, particles_, at, lengths, packing_work_.contacts, scene_.friction,
-        forced_time_step_ ? 0.0 : requested_time_step_, packing_work_);
+    touching_pairs(at, particles_.radius, lengths, neighbors_, touching_);
+    packing_time_step_ =
+        jam::core::packing_time_step(material_, particles_, at, lengths, touching_, scene_.friction,
+                                     forced_time_step_ ? 0.0 : requested_time_step_, packing_work_);
   }
   time_step_ = forced_time_step_ ? requested_time_step_
                                  : std::min(requested_time_step_, packing_time_step_.limit);

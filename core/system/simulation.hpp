@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
@@ -99,7 +101,9 @@ class Simulation {
   double time_step_ = 0.0;
   bool forced_time_step_ = false;
   PackingTimeStep packing_time_step_;
-  PackingTimeStepWork packing_work_;  ///< reused at every rebuild; not part of the state
+  // Reused at every rebuild, not part of the state: the touching pairs and the grains' blocks.
+  std::vector<std::pair<std::int32_t, std::int32_t>> touching_;
+  PackingTimeStepWork packing_work_;
   bool spatial_sort_ = true;
   HealthMonitor health_;
   std::int64_t step_ = 0;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <vector>
+
 namespace jam::campaign {
 namespace {
 
@@ -44,7 +47,7 @@ TEST(Progress, ASnapshotWithoutItsCountsIsRefused) {
 
 // The time left counts down while jobs run, not only when one ends: 100 s of jobs not done (two
 // running, estimated 40 s and 10 s), 25 s after the first and 15 s after the second was handed
-// out, leave 100 − 25 − 10 = 65 worker-seconds; two workers share them.
+// out, leave 100 − 25 − 10 = 65 worker-seconds; two workers share them, but job 0 alone has 15 s.
 TEST(Progress, TheTimeLeftCountsDownWhileJobsRun) {
   const std::vector<double> job_seconds = {40.0, 10.0, 50.0};
   const double now = 1.8e9;
@@ -55,7 +58,10 @@ TEST(Progress, TheTimeLeftCountsDownWhileJobsRun) {
   EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, {}, now, 2), 50.0);
   // A clock that went back counts nothing run; the estimate never goes below zero.
   EXPECT_DOUBLE_EQ(seconds_left(100.0, job_seconds, {{2, "job 2", 0, now + 5.0}}, now, 1), 100.0);
-  EXPECT_DOUBLE_EQ(seconds_left(5.0, job_seconds, running, now, 1), 0.0);
+  EXPECT_DOUBLE_EQ(seconds_left(5.0, job_seconds, running, now, 1), 15.0);  // job 0's 15 s
+  // The last job does not end sooner for the idle workers: 50 s left, not 25.
+  EXPECT_DOUBLE_EQ(seconds_left(50.0, job_seconds, {{2, "job 2", 0, now}}, now, 2), 50.0);
+  EXPECT_THROW(seconds_left(50.0, job_seconds, {{3, "job 3", 0, now}}, now, 2), std::out_of_range);
 }
 
 TEST(Progress, LocalTimeIsADateAndATime) {

@@ -60,6 +60,8 @@ class MakeVariants(unittest.TestCase):
         got = dict(leaves(variant))
         for path in expected:
             self.assertEqual(got[path], value(path), path)
+            if knob in ("check_interval", "relax_cap"):
+                self.assertIsInstance(got[path], int, path)  # the campaign reader wants integers
 
     def test_check_interval_sets_every_relaxation_and_shear(self):
         expected = [*self.stage_paths("relax", "check_interval"),
@@ -108,12 +110,21 @@ class MakeVariants(unittest.TestCase):
                 self.assertEqual(kept[s["name"]], s)  # the specimens are the base's jobs
         self.assertEqual(variant["seed"], self.base["seed"])
 
+    def refused(self, *arguments):
+        """The message of a refused call, which writes nothing."""
+        with tempfile.TemporaryDirectory() as out:
+            result = subprocess.run([sys.executable, str(SCRIPT), str(BASE), *arguments, "--out",
+                                     out], capture_output=True, text=True)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertEqual(list(pathlib.Path(out).iterdir()), [])
+            return result.stderr
+
     def test_an_unknown_set_is_refused(self):
-        result = subprocess.run([sys.executable, str(SCRIPT), str(BASE), "side", "0.002", "--out",
-                                 tempfile.gettempdir(), "--sets", "nonesuch"],
-                                capture_output=True, text=True)
-        self.assertNotEqual(result.returncode, 0)
-        self.assertIn("nonesuch", result.stderr)
+        self.assertIn("nonesuch", self.refused("side", "0.002", "--sets", "nonesuch"))
+
+    def test_a_count_of_steps_must_be_whole(self):
+        self.assertIn("check_interval", self.refused("check_interval", "1000", "2.5"))
+        self.assertIn("relax_cap", self.refused("relax_cap", "0"))
 
 
 if __name__ == "__main__":

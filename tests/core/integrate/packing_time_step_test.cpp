@@ -8,12 +8,14 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
 
 #include "contact/contact_law.hpp"
 #include "integrate/time_step.hpp"
+#include "neighbor/neighbor_list.hpp"
 #include "support/configurations.hpp"
 
 namespace jam::core {
@@ -221,6 +223,54 @@ TEST(PackingTimeStep, ReusedWorkGivesWhatFreshWorkGives) {
       EXPECT_TRUE(std::isfinite(fresh.limit));
     }
   }
+}
+
+// The touching pairs from the list (the minimum image of each listed pair) are the brute-force
+// pairs of the packing, in both forms; the form that fills a vector clears it first.
+TEST(TouchingPairs, AreTheBruteForcePairs) {
+  std::mt19937_64 rng(5);
+  const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(4.0 * test::kDiameter);
+  Particles p = Particles::at_rest(
+      test::random_centres(rng, Eigen::VectorXd::Constant(60, 0.5 * test::kDiameter), lengths, 0.9),
+      Material{});
+  NeighborList list(0.1 * test::kDiameter);
+  list.build(p, PeriodicCell(lengths), /*spatial_sort=*/false);
+  Pairs brute;
+  for (std::int32_t g = 0; g < 60; ++g) {
+    for (std::int32_t b = g + 1; b < 60; ++b) {
+      if (test::minimum_image(p.position.col(b) - p.position.col(g), lengths).norm() <
+          p.radius[g] + p.radius[b]) {
+        brute.emplace_back(g, b);
+      }
+    }
+  }
+  ASSERT_GT(brute.size(), 30u);
+  Pairs listed = touching_pairs(p.position, p.radius, lengths, list);
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, brute);
+  Pairs refilled = {{1, 2}, {3, 4}};
+  touching_pairs(p.position, p.radius, lengths, list, refilled);
+  std::sort(refilled.begin(), refilled.end());
+  EXPECT_EQ(refilled, brute);
+}
+
+// The limits of one seeded damped frictional packing, to the bit, as the code before the kept
+// work (commit 439c1a2) gave them: the cheap bound, and the exact one (57 contacts, grain 6 with
+// 5).
+TEST(PackingTimeStep, ASeededPackingGivesTheLimitsOfBefore) {
+  std::mt19937_64 rng(11);
+  const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(2.6 * test::kDiameter);
+  Material damped;
+  damped.normal_damping = damped.tangential_damping = 0.2;
+  const auto [p, contacts] = random_packing(rng, 24, lengths, damped);
+  ASSERT_EQ(contacts.size(), 57u);
+  const PackingTimeStep cheap =
+      packing_time_step(damped, p, p.position, lengths, contacts, true, 0.0);
+  const PackingTimeStep exact = packing_time_step(damped, p, p.position, lengths, contacts, true);
+  EXPECT_EQ(cheap.limit, 0x1.cb1e9c94cc64bp-26);
+  EXPECT_EQ(exact.limit, 0x1.ed2011fe7e985p-26);
+  EXPECT_EQ(exact.grain, 6);
+  EXPECT_EQ(exact.contacts, 5);
 }
 
 }  // namespace
