@@ -147,6 +147,8 @@ int main(int argc, char** argv) {
     nlohmann::json out = measurements(simulation, after, steps, dt, seconds);
     if (energy) {
       out["energy_j"] = {energy_before, after.kinetic_energy() + after.elastic_energy};
+      out["translational_energy_j"] = after.translational_energy;
+      out["rotational_energy_j"] = after.rotational_energy;
     }
     out["scene"] = {{"friction", simulation.scene().friction},
                     {"damped", simulation.scene().damped},

@@ -62,4 +62,18 @@ void HealthMonitor::check(const Observation& o, const Particles& p, const Materi
   h.loaded_since_check = deforming;
 }
 
+void HealthMonitor::check_forced_step(const Observation& o, double time_step,
+                                      double packing_limit) {
+  const double mean = std::abs(o.stress.trace()) / 3.0;
+  const double asymmetry = (o.stress - o.stress.transpose()).norm() / std::sqrt(2.0);
+  if (mean > 0.0 && asymmetry > kStressAsymmetry * mean) {
+    std::ostringstream msg;
+    msg << "the contact stress is asymmetric (" << asymmetry / mean
+        << " of the mean stress): an unstable rotation of the grains, with the step forced to "
+        << time_step << " s, above the packing's stable bound " << packing_limit
+        << " s; do not force the step";
+    throw NumericalBlowUp(msg.str(), o.step);
+  }
+}
+
 }  // namespace jam::core

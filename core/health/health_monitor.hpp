@@ -37,6 +37,18 @@ class HealthMonitor {
   /// Checks the observation o of a step of the grains p of material m; deforming: the cell's
   /// strain rate is not zero. Throws NumericalBlowUp with the reason.
   void check(const Observation& o, const Particles& p, const Material& m, bool deforming);
+  /// Checks a step forced above the packing's stable bound: torque balance keeps the contact
+  /// stress of observation o symmetric, and an unstable tangential–rotational mode shows as its
+  /// antisymmetric part ‖σ − σᵀ‖_F/√2 growing beyond kStressAsymmetry of the mean stress
+  /// |tr σ|/3 long before any blow-up, while the stresses are already wrong
+  /// (docs/studies/stability.md). time_step and packing_limit [s] name the step in the reason.
+  /// Throws NumericalBlowUp.
+  static void check_forced_step(const Observation& o, double time_step, double packing_limit);
+
+  /// The largest antisymmetric part of the stress, relative to the mean stress, that a forced
+  /// step may show [-]: stable steps show 1e-5 in a sheared dense packing, unstable ones 3e-2
+  /// and more.
+  static constexpr double kStressAsymmetry = 1e-3;
 
  private:
   HealthLimits limits_;

@@ -178,6 +178,9 @@ Observation Simulation::step_observed() {
   Observation observation;
   advance<true>(&observation);
   health_.check(observation, particles_, material_, !cell_.strain_rate().isZero(0.0));
+  if (forced_time_step_ && time_step_ > packing_time_step_.limit) {
+    HealthMonitor::check_forced_step(observation, time_step_, packing_time_step_.limit);
+  }
   return observation;
 }
 

@@ -4,6 +4,7 @@
 
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace jam::core {
 namespace {
@@ -68,6 +69,33 @@ TEST(HealthMonitor, ANonFiniteEnergyStopsTheRun) {
   EXPECT_THROW(monitor.check(with_energy(std::numeric_limits<double>::quiet_NaN()), two_grains(),
                              Material{}, false),
                NumericalBlowUp);
+}
+
+// A forced step is stopped once the stress's antisymmetric part passes 1e-3 of the mean stress:
+// σ = −p·I + a symmetric shear + (a/2)·(e_xy − e_yx), whose ‖σ − σᵀ‖_F/√2 is a.
+TEST(HealthMonitor, AForcedStepStopsWhenTheStressTurnsAsymmetric) {
+  const auto stress = [](double pressure, double asymmetry) {
+    Observation o;
+    o.step = 42;
+    o.stress = -pressure * Eigen::Matrix3d::Identity();
+    o.stress(0, 1) = o.stress(1, 0) = 0.3 * pressure;  // symmetric shear: allowed
+    o.stress(0, 1) += 0.5 * asymmetry;
+    o.stress(1, 0) -= 0.5 * asymmetry;
+    return o;
+  };
+  EXPECT_NO_THROW(HealthMonitor::check_forced_step(stress(1e5, 0.0), 5e-8, 3e-8));
+  EXPECT_NO_THROW(HealthMonitor::check_forced_step(stress(1e5, 0.9e-3 * 1e5), 5e-8, 3e-8));
+  EXPECT_NO_THROW(HealthMonitor::check_forced_step(stress(0.0, 0.0), 5e-8, 3e-8));  // no contacts
+  try {
+    HealthMonitor::check_forced_step(stress(1e5, 1.1e-3 * 1e5), 5e-8, 3e-8);
+    ADD_FAILURE() << "an asymmetric stress passed";
+  } catch (const NumericalBlowUp& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("at step 42"), std::string::npos) << what;
+    EXPECT_NE(what.find("asymmetric (0.0011 of the mean stress)"), std::string::npos) << what;
+    EXPECT_NE(what.find("5e-08 s, above the packing's stable bound 3e-08 s"), std::string::npos)
+        << what;
+  }
 }
 
 }  // namespace

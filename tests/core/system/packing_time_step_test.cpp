@@ -1,14 +1,17 @@
 // The step in use follows the packing (SPEC §1): a step that an isolated pair allows but a grain
 // with twelve contacts does not is lowered to the packing's limit, the lowered step survives a
 // save and restore bit for bit, and the same step forced on the packing is unstable: its
-// tangential–rotational mode grows until the contacts slide, so the slider holds it and no
-// blow-up is reported, only wrong numbers (the reason the step is lowered rather than trusted).
+// tangential–rotational mode grows until the contacts slide, where the slider holds it and no
+// energy check would see it, so the asymmetry of the stress names it (the reason the step is
+// lowered rather than trusted); a forced step the packing can take runs on.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 
+#include "health/blow_up.hpp"
 #include "integrate/packing_time_step.hpp"
 #include "support/configurations.hpp"
 #include "system/simulation.hpp"
@@ -67,19 +70,42 @@ TEST(PackingTimeStep, ALoweredStepIsRestoredBitForBit) {
   EXPECT_TRUE((sim.particles().spin.array() == restored.particles().spin.array()).all());
 }
 
-TEST(PackingTimeStep, TheSameStepForcedIsUnstableAndOnlyTheSliderHoldsIt) {
-  Simulation forced = crystal(0.9, true), lowered = crystal(0.9, false);
+TEST(PackingTimeStep, TheSameStepForcedIsUnstableAndTheStressAsymmetryNamesIt) {
+  Simulation forced = crystal(0.9, true);
   forced.run(1);
-  lowered.run(1);
   EXPECT_EQ(forced.time_step(), forced.requested_time_step());
   EXPECT_GT(forced.time_step(), 2.0 * forced.packing_time_step().limit);
-  const Observation start = forced.step_observed();
-  forced.run(4000);
-  lowered.run(4000);
-  const Observation unstable = forced.step_observed(), stable = lowered.step_observed();
-  const double e0 = start.kinetic_energy() + start.elastic_energy;
-  EXPECT_GT(unstable.kinetic_energy() + unstable.elastic_energy, 1.05 * e0);  // no work was done
-  EXPECT_GT(unstable.rotational_energy, 100.0 * stable.rotational_energy);
+  std::string reason;
+  try {
+    for (int chunk = 0; chunk < 40; ++chunk) {  // 4000 steps
+      forced.run(99);
+      forced.step_observed();
+    }
+  } catch (const NumericalBlowUp& e) {
+    reason = e.what();
+  }
+  EXPECT_NE(reason.find("the contact stress is asymmetric"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("do not force the step"), std::string::npos) << reason;
+}
+
+TEST(PackingTimeStep, AForcedStepThePackingCanTakeRunsOn) {
+  Simulation lowered = crystal(0.9, false);
+  lowered.run(1);
+  const double stable = lowered.time_step();  // the exact bound: a stable step
+  Simulation probe = crystal(0.9, false);
+  Material material = probe.material();
+  const double a = std::sqrt(2.0) * 0.99 * D;
+  SimulationOptions options;
+  options.time_step = stable;
+  options.force_time_step = true;
+  Eigen::Matrix3Xd centres = probe.particles().position;
+  Simulation forced(Particles::at_rest(centres, material),
+                    PeriodicCell(Eigen::Vector3d::Constant(3 * a)), material, options);
+  for (int chunk = 0; chunk < 40; ++chunk) {
+    ASSERT_NO_THROW(forced.run(99));
+    ASSERT_NO_THROW(forced.step_observed());
+  }
+  EXPECT_EQ(forced.time_step(), stable);
 }
 
 }  // namespace
