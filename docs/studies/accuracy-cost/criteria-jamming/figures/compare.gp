@@ -9,109 +9,109 @@ set ylabel '|candidate − reference|'
 set bars small
 set multiplot layout 4,3 title 'accuracy against cost: |error| of each answer against core-seconds, reference laptop' noenhanced
 set title 'phi_jm' noenhanced
-set xrange [177.2264474:398.7595066]
-set yrange [1.134468693e-06:0.008154563684]
+set xrange [177.2264474:2213.332826]
+set yrange [1.134468693e-06:0.03061151388]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 1 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 0 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 0 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 0 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 2 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 2 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'phi_j_0.5233' noenhanced
-set xrange [177.2264474:398.7595066]
-set yrange [4.439272931e-07:0.01679717276]
+set xrange [177.2264474:2213.332826]
+set yrange [4.439272931e-07:0.03880762201]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 4 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 3 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 3 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 3 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 5 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 5 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'phi_j_0.5762' noenhanced
-set xrange [177.2264474:398.7595066]
-set yrange [2.182689269e-07:0.01695656975]
+set xrange [177.2264474:2213.332826]
+set yrange [2.182689269e-07:0.02367471695]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 7 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 6 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 6 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 6 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 8 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 8 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'friction_angle_deg' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 10 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 9 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 9 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 9 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 11 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 11 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'M_b0' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 13 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 12 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 12 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 12 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 14 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 14 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'M_b0.5' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 16 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 15 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 15 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 15 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 17 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 17 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'M_b1' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 19 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 18 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 18 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 18 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 20 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 20 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'csl_distance_mean' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 22 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 21 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 21 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 21 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 23 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 23 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'liquefied_fraction' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 25 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 24 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 24 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 24 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 26 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 26 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'paired_phi_j' noenhanced
-set xrange [177.2264474:398.7595066]
-set yrange [6.249895895e-07:0.0002391872432]
+set xrange [177.2264474:2213.332826]
+set yrange [6.249895895e-07:0.01713102714]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 28 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 27 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 27 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 27 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 29 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 29 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'paired_q_over_p' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
 plot 'compare.dat' index 31 u 1:2 w l lw 2 lc rgb '#cc3311' t 'Pareto front', '' index 30 u 1:2:3:4 w yerrorbars pt 7 ps 1.2 lc rgb '#0077bb' t '|error| ± stat. error', '' index 30 u 1:($5 == 1 ? $2 : 1/0) w p pt 6 ps 2.2 lc rgb 'black' t 'significant', '' index 30 u 1:2:6 w labels left offset 0.7,0.6 noenhanced font ',9' notitle, '' index 32 u 1:2 w p pt 9 ps 1.8 lc rgb '#009988' t 'reference (error 0)', '' index 32 u 1:2:3 w labels left offset 0.7,0.6 noenhanced font ',9' notitle
 set title 'paired_ln_p' noenhanced
-set xrange [177.2264474:398.7595066]
+set xrange [177.2264474:2213.332826]
 set yrange [1e-06:1]
 set format x '%.2g'
-set xtics (1.9e+02, 2.3e+02, 2.7e+02, 3.1e+02, 3.7e+02)
+set xtics (2.3e+02, 3.8e+02, 6.3e+02, 1e+03, 1.7e+03)
 set ytics autofreq
 set format y '10^{%L}'
 set arrow 1 from 265.8396711, graph 0 to 265.8396711, graph 1 nohead dt 2 lc rgb 'gray40'
