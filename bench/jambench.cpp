@@ -109,8 +109,9 @@ int main(int argc, char** argv) {
       "--force", force,
       "take --dt as given: above the pair's stable limit, and not lowered to the packing's");
   app.add_flag("--energy", energy,
-               "also report kinetic + elastic energy [J] before and after the run (one observed "
-               "step more, untimed)");
+               "also report kinetic + elastic energy [J] before and after the run, and the "
+               "translational and rotational energies [J] after it (one observed step more, "
+               "untimed)");
   app.add_flag("--no-sort", no_sort, "do not reorder grains along the cell-list bins");
   app.add_option("--observe-every", observe_every,
                  "also observe (stress, Z, Z4, energies) every K steps, as a recording would")
