@@ -18,6 +18,7 @@
 #include "protocol/job_runner.hpp"
 #include "protocol/job_state_file.hpp"
 #include "run/interrupts.hpp"
+#include "system/results_version.hpp"
 #include "version/build_info.hpp"
 
 namespace {
@@ -104,8 +105,10 @@ Prepared prepare(const std::string& job_path, const std::string& start_path,
     start = jam::campaign::read_starting_specimen(start_path, job);
   }
   identity = jam::campaign::content_hash(nlohmann::json{
-      {"job", description}, {"start", start_path.empty() ? "" : file_hash(start_path)}}
-                                             .dump());
+      {"job", description},
+      {"start", start_path.empty() ? "" : file_hash(start_path)},
+      {"results_version",
+       jam::core::results_version}}.dump());
   runner.emplace(job, start);  // refuses a stage list that cannot run
   if (std::filesystem::exists(checkpoint_path)) {
     jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);

@@ -16,6 +16,7 @@
 #include "plan/content_hash.hpp"
 #include "plan/cost_estimate.hpp"
 #include "plan/systematic_errors.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::campaign {
 
@@ -527,7 +528,9 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
   check_job_size(b, s, job, start_phi);
   job.estimated_steps = estimated_steps(job.job, start_phi);
   b.final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
-  job.hash = content_hash(json{{"job", job.description}, {"start", start}}.dump());
+  job.hash = content_hash(
+      json{{"job", job.description}, {"start", start}, {"results_version", core::results_version}}
+          .dump());
   const auto [it, fresh] = b.job_by_hash.emplace(job.hash, job.index);
   if (!fresh) {
     const PlannedJob& twin = plan.jobs[it->second];
@@ -572,7 +575,10 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
   CampaignPlan plan;
   plan.source_file = source;
   plan.canonical = canonical_campaign(campaign).dump();
-  plan.hash = content_hash(plan.canonical);
+  // The identity is the file's and the engine's: the same file run by an engine whose numbers
+  // differ (core/system/results_version.hpp) is another campaign.
+  plan.hash = content_hash(
+      json{{"campaign", plan.canonical}, {"results_version", core::results_version}}.dump());
   const CampaignSpec spec = parse_campaign(campaign, source, plan);
   static const json whole = json::object();
   const JsonFields check(whole, "", source);  // for errors about the campaign as a whole

@@ -36,8 +36,8 @@ struct PlannedJob {
   nlohmann::json description;     ///< the job's JSON, as the single-job runner reads it
   core::Job job;
   std::optional<SpecimenSource> source;
-  /// content_hash of the canonical JSON of {job description, source job's hash and specimen}:
-  /// the identity by which a resumed campaign recognises finished work.
+  /// content_hash of the canonical JSON of {job description, source job's hash and specimen,
+  /// core::results_version}: the identity by which a resumed campaign recognises finished work.
   std::string hash;
   std::int64_t grains = 0;       ///< N
   double estimated_steps = 0.0;  ///< see cost_estimate.hpp
@@ -57,7 +57,7 @@ struct CampaignPlan {
   std::string description;
   std::string source_file;
   std::string canonical;  ///< the campaign file as canonical JSON (sorted keys, no spaces)
-  std::string hash;       ///< content_hash(canonical)
+  std::string hash;       ///< content_hash of {canonical, core::results_version}
   std::uint64_t seed = 1;
   std::vector<JobSet> sets;
   std::vector<PlannedJob> jobs;

@@ -59,6 +59,13 @@ std::pair<StageKind, double> relaxation(const core::RelaxStage& relax, PackingSt
                  : std::pair{StageKind::relax_gas, model.relax_gas_fraction * cap};
 }
 
+// The tangential stable limit of two of the job's grains [s].
+double pair_time_step(const core::Job& job) {
+  const core::Particles grain =
+      core::Particles::at_rest(Eigen::Matrix3Xd::Zero(3, 1), job.material);
+  return core::critical_time_step(job.material, grain, true);
+}
+
 }  // namespace
 
 const char* stage_kind_name(StageKind kind) {
@@ -87,6 +94,7 @@ CostModel calibrated_cost_model() {
           .shear_factor = 1.22,
           .relax_holds_above_pressure = 1.24e-3,
           .compression_stiffness = 0.355,
+          .loaded_time_step_fraction = 0.27,
           .particle_steps_per_second = 2.6e7,
           .gas_particle_steps_per_second = 6.0e7};
 }
@@ -95,6 +103,7 @@ void walk_stages(
     const core::Job& job, double phi, const CostModel& model,
     const std::function<void(std::size_t, const StageLength&, double, double)>& visit) {
   const double dt = planned_time_step(job);
+  const double loaded_dt = loaded_time_step(job, model);
   PackingState state;
   state.friction = job.material.friction;
   state.phi = phi;
@@ -118,7 +127,7 @@ void walk_stages(
       length.kind = compressing ? StageKind::compression : StageKind::expansion;
       length.steps = std::min(static_cast<double>(iso->max_steps),
                               (compressing ? model.compression_factor : model.expansion_factor) *
-                                  strain / (3.0 * std::abs(iso->strain_rate)) / dt);
+                                  strain / (3.0 * std::abs(iso->strain_rate)) / loaded_dt);
       length.strain = strain / 3.0;
       length.check_interval = std::min(iso->check_interval, iso->relax.check_interval);
       state.phi = end_phi;
@@ -138,11 +147,13 @@ void walk_stages(
       length.strain = std::max(shear->minimum_axial_strain, shear->window);
       length.steps = std::min(model.shear_factor * length.strain,
                               std::max(shear->maximum_axial_strain, length.strain)) /
-                     shear->axial_rate / dt;
+                     shear->axial_rate / loaded_dt;
       length.check_interval = shear->check_interval;
       state.loaded_pressure = std::numeric_limits<double>::infinity();
     }
-    visit(i, length, state.phi, dt);
+    const bool loading = length.kind == StageKind::compression ||
+                         length.kind == StageKind::expansion || length.kind == StageKind::shear;
+    visit(i, length, state.phi, loading ? loaded_dt : dt);
   }
 }
 
@@ -155,9 +166,15 @@ double planned_time_step(const core::Job& job) {
   if (job.options.time_step > 0.0) {
     return job.options.time_step;
   }
-  const core::Particles grain =
-      core::Particles::at_rest(Eigen::Matrix3Xd::Zero(3, 1), job.material);
-  return job.options.safety_factor * core::critical_time_step(job.material, grain, true);
+  return job.options.safety_factor * pair_time_step(job);
+}
+
+double loaded_time_step(const core::Job& job, const CostModel& model) {
+  const double planned = planned_time_step(job);
+  if (job.options.force_time_step) {
+    return planned;
+  }
+  return std::min(planned, model.loaded_time_step_fraction * pair_time_step(job));
 }
 
 double estimated_steps(const core::Job& job, double start_solid_fraction, const CostModel& model) {

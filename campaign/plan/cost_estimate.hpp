@@ -56,6 +56,12 @@ struct CostModel {
   /// A compression to a target p' ends at max(φ at its start, frictional_jamming) +
   /// compression_stiffness·√p'.
   double compression_stiffness = 0.35;
+  /// The step a loaded packing runs at, as a fraction of the pair's stable limit: the packing's
+  /// own limit, which lowers a larger requested step (unless it is forced). Loading stages run
+  /// at min(planned step, this × the pair's limit). The laptop's shear sets requested 0.4 and
+  /// ran at a mean 3.83e-8 s, 0.27 of the pair's 1.40e-7 s; their compressions at 4.2e-8 s (a
+  /// gas at first), so this errs on the long side for those (docs/performance.md).
+  double loaded_time_step_fraction = 0.27;
   /// Of one core: on a packing that carries load (every stage but a gas's relaxation), and
   /// relaxing a gas.
   double particle_steps_per_second = measured_particle_steps_per_second;
@@ -80,7 +86,7 @@ struct StageLength {
   double relax_after_steps = 0.0;
 };
 
-/// Calls visit(stage index, length, solid fraction after the stage, time step [s]) for each
+/// Calls visit(stage index, length, solid fraction after the stage, its time step [s]) for each
 /// stage of a job that starts at start_solid_fraction (ignored when it inserts its grains).
 void walk_stages(const core::Job& job, double start_solid_fraction, const CostModel& model,
                  const std::function<void(std::size_t, const StageLength&, double, double)>& visit);
@@ -91,9 +97,13 @@ double jamming_solid_fraction(double friction, const CostModel& model);
 /// N = round(φ_0·L³/V_grain) of an insertion.
 std::int64_t inserted_grains(const core::InsertStage& stage, const core::Material& material);
 
-/// The time step a job will use [s]: the fixed step, or the safety factor times the tangential
+/// The time step a job requests [s]: the fixed step, or the safety factor times the tangential
 /// stable limit of two grains.
 double planned_time_step(const core::Job& job);
+
+/// The time step a job's loading stages are expected to run at [s]: the requested one, lowered
+/// to model.loaded_time_step_fraction of the pair's stable limit unless the step is forced.
+double loaded_time_step(const core::Job& job, const CostModel& model);
 
 /// Expected steps of a job that starts at start_solid_fraction (ignored when the job inserts
 /// its own grains).

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "store/store_layout.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::campaign {
 
@@ -70,6 +71,7 @@ bool marker_names(const std::string& path, const std::string& campaign_hash) {
 // for a file it cannot open or read.
 struct Identity {
   std::string format, hash, name, file;
+  std::int64_t results_version = 1;  ///< stores made before the attribute are version 1
 };
 
 std::optional<Identity> stored_identity(const std::string& path) {
@@ -82,13 +84,16 @@ std::optional<Identity> stored_identity(const std::string& path) {
   const hid_t root = file.get();
   try {
     if (!has_attribute(root, "format")) {
-      return Identity{"(none)", "", "", ""};
+      return Identity{"(none)", "", "", "", 1};
     }
-    Identity id{read_string_attribute(root, "format"), "", "", ""};
+    Identity id{read_string_attribute(root, "format"), "", "", "", 1};
     if (id.format == store_format) {
       id.hash = read_string_attribute(root, "campaign_hash");
       id.name = read_string_attribute(root, "campaign_name");
       id.file = read_string_attribute(root, "campaign_file");
+      if (has_attribute(root, "results_version")) {
+        id.results_version = read_integer_attribute(root, "results_version");
+      }
     }
     return id;
   } catch (const StoreError&) {
@@ -134,6 +139,15 @@ StoreInspection inspect_store(const std::string& path, const CampaignPlan& plan)
   if (const auto id = stored_identity(path)) {
     if (id->format != store_format) {
       throw StoreMismatch(refusal(path, "an HDF5 file but not a jamcampaign store"));
+    }
+    if (id->hash != plan.hash && id->results_version != core::results_version) {
+      throw StoreMismatch(path + ": this store of campaign '" + id->name + "' (from " + id->file +
+                          ") was made by a jamcampaign whose results are version " +
+                          std::to_string(id->results_version) + "; this one gives version " +
+                          std::to_string(core::results_version) +
+                          " (core/system/results_version.hpp says what changed), so its jobs "
+                          "would not match: finish it with the jamcampaign that began it, or "
+                          "give another --store; it is left as it is");
     }
     if (id->hash != plan.hash) {
       throw StoreMismatch(path + ": this store holds campaign '" + id->name + "' (hash " +

@@ -49,8 +49,11 @@ double number(const std::string& text) {
 
 TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   const fs::path folder = fs::temp_directory_path() / "compare_files_test";
-  // The compressions recorded densely and taken to p' = 5e-3, so that Eq. 4 has a branch to fit.
+  // The compressions recorded densely and taken to p' = 5e-3, so that Eq. 4 has a branch to fit,
+  // at 0.2 of the pair's limit: at the default 0.4, compression 0's 194 grains end with Z = 5.1
+  // but an empty 4-core (every grain a rattler, Z4 = 0), so it has no branch.
   const auto measured = [](nlohmann::json& c) {
+    c["defaults"]["time_step"]["safety_factor"] = 0.2;
     auto& compression = c["sets"][0];
     compression["recording"]["strain_interval"] = 2e-4;
     compression["stages"][4]["isotropic"]["target_pressure"] = 5e-3;

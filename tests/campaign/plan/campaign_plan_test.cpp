@@ -8,6 +8,8 @@
 #include <map>
 
 #include "common/message_of.hpp"
+#include "plan/content_hash.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::campaign {
 namespace {
@@ -48,6 +50,15 @@ TEST(CampaignPlan, LinearSweepEndpointsAndSeedsDiffer) {
   // N = round(phi_0 L^3 / (pi D^3 / 6)) with the default D = 0.17 mm.
   EXPECT_EQ(plan.jobs[0].grains, std::llround(0.5 * 1e-9 / (M_PI * std::pow(1.7e-4, 3) / 6.0)));
   EXPECT_GT(plan.jobs[0].estimated_steps, 0.0);
+}
+
+TEST(CampaignPlan, TheIdentityIsTheFilesAndTheEnginesResultsVersion) {
+  const CampaignPlan plan = plan_campaign(campaign_with(json::array({compression_set()})), "c");
+  EXPECT_NE(plan.hash, content_hash(plan.canonical));
+  EXPECT_EQ(
+      plan.hash,
+      content_hash(
+          json{{"campaign", plan.canonical}, {"results_version", core::results_version}}.dump()));
 }
 
 TEST(CampaignPlan, SameFileSameJobsAndHashes) {

@@ -72,11 +72,37 @@ TEST(CostEstimate, LoadingToATargetPressureEndsOnTheJammedBranch) {
   const core::Job job = inserted_at(0.63, {relax_at(0.5), expand});
   const double end = estimated_final_solid_fraction(job, 0.0, model);
   EXPECT_NEAR(end, jamming_solid_fraction(0.5, model) + model.compression_stiffness * 0.1, 1e-12);
-  // Its steps: the volumetric strain at the planned step, three axes, times the factor.
+  // Its steps: the volumetric strain at the loaded step, three axes, times the factor.
   const auto k = kinds(job, model);
-  EXPECT_NEAR(k[2].second,
-              model.expansion_factor * std::log(0.63 / end) / (3.0 * 10.0) / planned_time_step(job),
-              1e-6 * k[2].second);
+  EXPECT_NEAR(
+      k[2].second,
+      model.expansion_factor * std::log(0.63 / end) / (3.0 * 10.0) / loaded_time_step(job, model),
+      1e-6 * k[2].second);
+}
+
+TEST(CostEstimate, LoadingRunsAtThePackingsLimitUnlessTheStepIsSmallerOrForced) {
+  const CostModel model = calibrated_cost_model();
+  core::ShearStage shear;
+  core::Job job = inserted_at(0.63, {relax_at(0.5), shear});
+  job.options.safety_factor = 0.4;
+  const double pair = planned_time_step(job) / 0.4;
+  EXPECT_NEAR(loaded_time_step(job, model), model.loaded_time_step_fraction * pair, 1e-22);
+  const double shear_steps = kinds(job, model)[2].second;
+  std::vector<double> step_of_stage;
+  walk_stages(job, 0.0, model, [&](std::size_t, const StageLength&, double, double dt) {
+    step_of_stage.push_back(dt);
+  });
+  EXPECT_EQ(step_of_stage[1], planned_time_step(job));  // a relaxation: capped in steps
+  EXPECT_EQ(step_of_stage[2], loaded_time_step(job, model));
+
+  job.options.safety_factor = 0.2;  // below the packing's limit: as requested
+  EXPECT_EQ(loaded_time_step(job, model), planned_time_step(job));
+  EXPECT_NEAR(kinds(job, model)[2].second, shear_steps * model.loaded_time_step_fraction / 0.2,
+              1e-9 * shear_steps);
+
+  job.options.safety_factor = 0.4;
+  job.options.force_time_step = true;  // taken as given
+  EXPECT_EQ(loaded_time_step(job, model), planned_time_step(job));
 }
 
 TEST(CostEstimate, AGasRelaxationIsPricedAtTheGasThroughput) {

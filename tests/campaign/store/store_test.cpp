@@ -11,6 +11,7 @@
 #include "cell/periodic_cell.hpp"
 #include "protocol/job_runner.hpp"
 #include "store/store_reader.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::campaign {
 namespace {
@@ -179,6 +180,38 @@ TEST_F(StoreTest, AnotherCampaignsStoreIsRefusedAndLeftAlone) {
     EXPECT_NE(std::string(e.what()).find("holds campaign 'tiny'"), std::string::npos);
   }
   EXPECT_EQ(fs::file_size(path_), size);
+}
+
+TEST_F(StoreTest, AStoreOfAnotherResultsVersionIsRefusedWithTheReason) {
+  { Store store(path_, *plan_); }
+  {
+    // What a store made before core::results_version 2 looks like to this one: the same
+    // campaign file, hashed without the engine's version, and no results_version attribute.
+    silence_hdf5_errors();
+    const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open");
+    write_attribute(file.get(), "campaign_hash", std::string("0123456789abcdef"));
+    ASSERT_GE(H5Adelete(file.get(), "results_version"), 0);
+  }
+  const auto size = fs::file_size(path_);
+  try {
+    Store store(path_, *plan_);
+    FAIL() << "a store of another results version was opened";
+  } catch (const StoreMismatch& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("results are version 1; this one gives version " +
+                        std::to_string(core::results_version)),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("left as it is"), std::string::npos) << what;
+  }
+  EXPECT_EQ(fs::file_size(path_), size);
+}
+
+TEST_F(StoreTest, TheStoreRecordsItsResultsVersion) {
+  { Store store(path_, *plan_); }
+  silence_hdf5_errors();
+  const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
+  EXPECT_EQ(read_integer_attribute(file.get(), "results_version"), core::results_version);
 }
 
 TEST_F(StoreTest, BadFilesGiveClearErrors) {

@@ -48,7 +48,9 @@ Record run_pair(const Eigen::Vector3d& a, const Eigen::Vector3d& r, const Eigen:
   p.velocity.col(ib) = Eigen::Vector3d(-0.2, 0.5, -0.4);
   p.spin.col(ia) = Eigen::Vector3d(6000.0, -2500.0, 4000.0);
   p.spin.col(ib) = Eigen::Vector3d(-3000.0, 5000.0, 1500.0);
-  Simulation sim(p, cell, material);
+  SimulationOptions options;
+  options.safety_factor = 0.2;  // the steps counted below are of 0.2 of the pair's limit
+  Simulation sim(p, cell, material, options);
   sim.set_strain_rate(strain_rate);
   Record out;
   for (int s = 0; s < steps; ++s) {

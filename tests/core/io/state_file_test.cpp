@@ -40,7 +40,10 @@ Simulation sheared_specimen() {
   const Eigen::Vector3d lengths = Eigen::Vector3d::Constant(side);
   Particles p = Particles::at_rest(
       test::random_centres(rng, Eigen::VectorXd::Constant(n, 0.5 * D), lengths, 0.97), Material{});
-  Simulation sim(p, PeriodicCell(lengths), Material{});
+  // The strains below are set in steps, so the step is fixed: 0.2 of the pair's limit.
+  SimulationOptions options;
+  options.safety_factor = 0.2;
+  Simulation sim(p, PeriodicCell(lengths), Material{}, options);
   sim.set_strain_rate(Eigen::Vector3d::Constant(3000.0));
   sim.run(2000);
   sim.set_strain_rate(Eigen::Vector3d(200.0, -50.0, -150.0));

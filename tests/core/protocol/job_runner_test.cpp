@@ -251,10 +251,20 @@ TEST(Isotropic, AnExpandedGasStopsAtTheSolidFractionBound) {
   const JobResult result = run_on_prepared(expand);
   ASSERT_EQ(result.outcomes.size(), 1u);
   EXPECT_EQ(result.outcomes[0].outcome, Outcome::solid_fraction_limit);
-  // Within one check interval (50 steps at 200/s: 8.4e-4 of volume) below the bound.
+  // Within one check interval below the bound: 50 steps at 200/s on three axes, at the largest
+  // step the stage ran at (a gas at the end: the requested step, 1.7e-3 of the volume).
+  double step = 0.0;
+  for (std::size_t k = 1; k < result.rows.size(); ++k) {
+    const Row& a = result.rows[k - 1];
+    const Row& b = result.rows[k];
+    if (b.step > a.step) {
+      step = std::max(step, (b.time - a.time) / static_cast<double>(b.step - a.step));
+    }
+  }
+  const double volume_per_check = 3.0 * 200.0 * 50.0 * step;
   const double end = result.rows.back().solid_fraction;
   EXPECT_LE(end, expand.minimum_solid_fraction);
-  EXPECT_GT(end, expand.minimum_solid_fraction * (1.0 - 1e-3));
+  EXPECT_GT(end, expand.minimum_solid_fraction * (1.0 - volume_per_check));
 }
 
 TEST(Isotropic, AStrainRateTooSlowForAnyTargetEndsAtItsStepCap) {

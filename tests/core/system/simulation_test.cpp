@@ -68,8 +68,9 @@ TEST(Simulation, DefaultStepIsTheSafetyFactorTimesTheTangentialLimitEvenWithoutF
   frictionless.friction = 0.0;
   const Particles p = lattice(n, 0.0);
   const Simulation sim(p, lattice_cell(n, 0.0), frictionless);
-  // μ = 0 now, but a protocol may switch friction on: the step honours the stiffer mode.
-  EXPECT_NEAR(sim.time_step(), 0.2 * critical_time_step(frictionless, p, true), 1e-24);
+  // The default 0.4 of the limit (docs/studies/accuracy-cost.md). μ = 0 now, but a protocol may
+  // switch friction on: the step honours the stiffer mode.
+  EXPECT_NEAR(sim.time_step(), 0.4 * critical_time_step(frictionless, p, true), 1e-24);
   EXPECT_LT(sim.time_step(), sim.stable_time_step());
   SimulationOptions half;
   half.safety_factor = 0.5;
