@@ -346,7 +346,7 @@ CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
   a.campaign_name = store.campaign_name();
   a.campaign_hash = store.campaign_hash();
   const campaign::CampaignPlan plan =
-      campaign::plan_campaign(store.campaign(), store.path(), false);
+      campaign::plan_campaign(store.campaign(), store.path(), false, store.results_version());
   if (plan.jobs.size() != store.jobs().size()) {
     throw campaign::StoreError(store.path() + ": the stored campaign expands to " +
                                std::to_string(plan.jobs.size()) + " jobs, the job table has " +

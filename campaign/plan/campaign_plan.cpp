@@ -444,6 +444,11 @@ void describe_job(const Building& b, const CampaignPlan& plan, const SetSpec& s,
   const std::string where =
       b.check.source() + ": " + s.path + " (set " + s.name + ", job " + std::to_string(j) + ")";
   job.job = parse_job(description, where);
+  const auto step = description.find("time_step");
+  if (step == description.end() || !step->contains("safety_factor")) {
+    // Where the file names no step, the default of the engine the plan is of.
+    job.job.options.safety_factor = core::default_safety_factor(plan.results_version);
+  }
   job.description = description;
 }
 
@@ -528,9 +533,13 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
   check_job_size(b, s, job, start_phi);
   job.estimated_steps = estimated_steps(job.job, start_phi);
   b.final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
-  job.hash = content_hash(
-      json{{"job", job.description}, {"start", start}, {"results_version", core::results_version}}
-          .dump());
+  // Version 1 hashed the job and its start only.
+  job.hash = content_hash(plan.results_version < 2
+                              ? json{{"job", job.description}, {"start", start}}.dump()
+                              : json{{"job", job.description},
+                                     {"start", start},
+                                     {"results_version", plan.results_version}}
+                                    .dump());
   const auto [it, fresh] = b.job_by_hash.emplace(job.hash, job.index);
   if (!fresh) {
     const PlannedJob& twin = plan.jobs[it->second];
@@ -571,14 +580,24 @@ json canonical_campaign(const json& campaign) {
 
 }  // namespace
 
-CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory) {
+CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory,
+                           int results_version) {
+  if (results_version < 1 || results_version > core::results_version) {
+    throw CampaignSpecError(source + ": a campaign of results version " +
+                            std::to_string(results_version) + "; this engine plans versions 1 to " +
+                            std::to_string(core::results_version) +
+                            " (a newer jamcampaign made it: read it with that one)");
+  }
   CampaignPlan plan;
   plan.source_file = source;
+  plan.results_version = results_version;
   plan.canonical = canonical_campaign(campaign).dump();
   // The identity is the file's and the engine's: the same file run by an engine whose numbers
-  // differ (core/system/results_version.hpp) is another campaign.
+  // differ (core/system/results_version.hpp) is another campaign. Version 1 hashed the file only.
   plan.hash = content_hash(
-      json{{"campaign", plan.canonical}, {"results_version", core::results_version}}.dump());
+      results_version < 2
+          ? plan.canonical
+          : json{{"campaign", plan.canonical}, {"results_version", results_version}}.dump());
   const CampaignSpec spec = parse_campaign(campaign, source, plan);
   static const json whole = json::object();
   const JsonFields check(whole, "", source);  // for errors about the campaign as a whole

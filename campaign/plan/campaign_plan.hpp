@@ -14,6 +14,7 @@
 #include "job/json_fields.hpp"
 #include "plan/job_role.hpp"
 #include "protocol/job.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::campaign {
 
@@ -37,7 +38,7 @@ struct PlannedJob {
   core::Job job;
   std::optional<SpecimenSource> source;
   /// content_hash of the canonical JSON of {job description, source job's hash and specimen,
-  /// core::results_version}: the identity by which a resumed campaign recognises finished work.
+  /// results version}: the identity by which a resumed campaign recognises finished work.
   std::string hash;
   std::int64_t grains = 0;       ///< N
   double estimated_steps = 0.0;  ///< see cost_estimate.hpp
@@ -57,7 +58,10 @@ struct CampaignPlan {
   std::string description;
   std::string source_file;
   std::string canonical;  ///< the campaign file as canonical JSON (sorted keys, no spaces)
-  std::string hash;       ///< content_hash of {canonical, core::results_version}
+  std::string hash;       ///< content_hash of {canonical, results_version}
+  /// The engine's results version the plan is of: this engine's for a campaign to run, the
+  /// store's for a stored campaign being read (core/system/results_version.hpp).
+  int results_version = core::results_version;
   std::uint64_t seed = 1;
   std::vector<JobSet> sets;
   std::vector<PlannedJob> jobs;
@@ -65,9 +69,12 @@ struct CampaignPlan {
 
 /// Expands and validates a campaign; source names it in errors. Throws CampaignSpecError.
 /// check_memory refuses specimens that do not fit in this machine's memory (off when a stored
-/// campaign is only being analysed).
+/// campaign is only being analysed). results_version is the engine's whose jobs to plan: a
+/// stored campaign is re-planned at its store's version, so that its jobs and hashes are the
+/// ones it ran (version 1: hashes without the version, the step 0.2 of the pair's limit where
+/// the file names none); a version newer than this engine's is refused.
 CampaignPlan plan_campaign(const nlohmann::json& campaign, const std::string& source,
-                           bool check_memory = true);
+                           bool check_memory = true, int results_version = core::results_version);
 
 /// Reads, expands and validates a campaign file. Throws CampaignSpecError.
 CampaignPlan read_campaign_file(const std::string& path);

@@ -244,7 +244,8 @@ void print_fit(std::ostream& out, const std::string& path, const CampaignPlan& p
 
 CostModel calibrate_cost_model(const std::string& store_path, std::ostream* report) {
   const StoreReader store(store_path);
-  const CampaignPlan plan = plan_campaign(store.campaign(), store_path, false);
+  const CampaignPlan plan =
+      plan_campaign(store.campaign(), store_path, false, store.results_version());
   std::vector<MeasuredJob> measured;
   std::vector<double> final_phi(plan.jobs.size(), 0.0);
   for (const StoredJob& stored : store.jobs()) {

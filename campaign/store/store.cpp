@@ -12,7 +12,6 @@
 #include "store/h5md_particles.hpp"
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
-#include "system/results_version.hpp"
 
 namespace jam::campaign {
 
@@ -56,7 +55,7 @@ void create_layout(const std::string& path, const CampaignPlan& plan,
   write_attribute(root, "format", std::string(store_format));
   write_attribute(root, "campaign_hash", plan.hash);
   write_attribute(root, "format_version", store_format_version);
-  write_attribute(root, "results_version", static_cast<std::int64_t>(core::results_version));
+  write_attribute(root, "results_version", static_cast<std::int64_t>(plan.results_version));
   write_attribute(root, "campaign_name", plan.name);
   write_attribute(root, "campaign_file", plan.source_file);
   write_attribute(root, "conventions",

@@ -19,7 +19,8 @@ namespace jam::campaign {
 struct JobRecord {
   JobStatus status = JobStatus::pending;
   std::int32_t rank = -1;
-  double wall_seconds = 0.0;  ///< [s] of all its runs (a resumed job: earlier runs to their checkpoints)
+  double wall_seconds =
+      0.0;  ///< [s] of all its runs (a resumed job: earlier runs to their checkpoints)
   std::int64_t steps = 0;
   std::string failure;  ///< why it failed
 };

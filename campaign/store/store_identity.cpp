@@ -13,7 +13,6 @@
 #include <string_view>
 
 #include "store/store_layout.hpp"
-#include "system/results_version.hpp"
 
 namespace jam::campaign {
 
@@ -140,11 +139,11 @@ StoreInspection inspect_store(const std::string& path, const CampaignPlan& plan)
     if (id->format != store_format) {
       throw StoreMismatch(refusal(path, "an HDF5 file but not a jamcampaign store"));
     }
-    if (id->hash != plan.hash && id->results_version != core::results_version) {
+    if (id->hash != plan.hash && id->results_version != plan.results_version) {
       throw StoreMismatch(path + ": this store of campaign '" + id->name + "' (from " + id->file +
                           ") was made by a jamcampaign whose results are version " +
                           std::to_string(id->results_version) + "; this one gives version " +
-                          std::to_string(core::results_version) +
+                          std::to_string(plan.results_version) +
                           " (core/system/results_version.hpp says what changed), so its jobs "
                           "would not match: finish it with the jamcampaign that began it, or "
                           "give another --store; it is left as it is");

@@ -64,6 +64,9 @@ StoreReader::StoreReader(const std::string& path) : path_(path) {
   }
   campaign_name_ = read_string_attribute(root, "campaign_name");
   campaign_hash_ = read_string_attribute(root, "campaign_hash");
+  if (has_attribute(root, "results_version")) {
+    results_version_ = static_cast<int>(read_integer_attribute(root, "results_version"));
+  }
   try {
     const Handle type = job_table_type();
     const std::size_t n = dataset_shape(root, "/jobs/table").first;

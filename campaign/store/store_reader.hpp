@@ -46,6 +46,9 @@ class StoreReader {
   const std::string& path() const { return path_; }
   const std::string& campaign_name() const { return campaign_name_; }
   const std::string& campaign_hash() const { return campaign_hash_; }
+  /// The results version of the engine that made the store (1 for a store written before the
+  /// attribute): the version to re-plan its campaign at (plan_campaign).
+  int results_version() const { return results_version_; }
   /// The campaign file as stored (canonical JSON).
   nlohmann::json campaign() const;
   const std::vector<StoredJob>& jobs() const { return jobs_; }
@@ -65,6 +68,7 @@ class StoreReader {
   std::string path_;
   Handle file_;
   std::string campaign_name_, campaign_hash_;
+  int results_version_ = 1;
   std::vector<StoredJob> jobs_;
 };
 

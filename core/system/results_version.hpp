@@ -12,4 +12,10 @@ namespace jam::core {
 /// This engine's results version (see the file's comment for what each version changed).
 inline constexpr int results_version = 2;
 
+/// The default requested time step of a results version, as a fraction of the pair's stable
+/// limit: what a stored campaign of that version ran at where its file names no step.
+constexpr double default_safety_factor(int version) {
+  return version < 2 ? 0.2 : 0.4;
+}
+
 }  // namespace jam::core

@@ -18,13 +18,15 @@
 #include "neighbor/neighbor_list.hpp"
 #include "observe/observation.hpp"
 #include "particles/particles.hpp"
+#include "system/results_version.hpp"
 
 namespace jam::core {
 
 /// How a simulation steps; every field has a default a user need not touch.
 struct SimulationOptions {
-  double time_step = 0.0;      ///< [s]; 0 chooses safety_factor × the pair's stable limit
-  double safety_factor = 0.4;  ///< fraction of the pair's stable limit used when time_step is 0
+  double time_step = 0.0;  ///< [s]; 0 chooses safety_factor × the pair's stable limit
+  /// Fraction of the pair's stable limit used when time_step is 0.
+  double safety_factor = default_safety_factor(results_version);
   /// Take time_step as given: allowed above the pair's limit, never lowered to the packing's.
   bool force_time_step = false;
   double skin = 0.05;        ///< neighbour-list skin as a fraction of the largest diameter

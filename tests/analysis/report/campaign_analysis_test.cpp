@@ -75,6 +75,28 @@ TEST(CampaignAnalysis, PartialStoreSaysWhatIsMissing) {
   fs::remove_all(folder);
 }
 
+TEST(CampaignAnalysis, AStoreOfAnEarlierResultsVersionIsReadAsItRan) {
+  const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_version_1";
+  const campaign::StoreReader store(make_tiny_store(folder, {2, 3, 4}, {}, 1));
+  EXPECT_EQ(store.results_version(), 1);
+  const CampaignAnalysis a = analyse_campaign(store);  // its jobs and hashes are version 1's
+  EXPECT_EQ(a.done, 2u);
+  ASSERT_EQ(a.compressions.size(), 2u);
+  // Version 1 ran at 0.2 of the pair's limit: a compression's gas at 2.8e-8 s, not 5.6e-8 s.
+  const auto rows = store.rows(store.jobs()[0]);
+  double largest_step = 0.0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if (rows[k].step > rows[k - 1].step) {
+      largest_step =
+          std::max(largest_step, (rows[k].time - rows[k - 1].time) /
+                                     static_cast<double>(rows[k].step - rows[k - 1].step));
+    }
+  }
+  EXPECT_GT(largest_step, 2.5e-8);
+  EXPECT_LT(largest_step, 3.0e-8);
+  fs::remove_all(folder);
+}
+
 TEST(CampaignAnalysis, BadStoresGiveClearErrors) {
   const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_bad";
   fs::create_directories(folder);

@@ -19,17 +19,20 @@
 namespace jam::analysis {
 
 // Writes folder/<campaign name>.h5 (folder emptied first) and returns its path; vary changes the
-// campaign file before it is planned (a variant of one knob); jobs listed in skip stay pending.
+// campaign file before it is planned (a variant of one knob); jobs listed in skip stay pending;
+// results_version is the engine's whose jobs to run (an older one: a store made before).
 inline std::string make_tiny_store(const std::filesystem::path& folder,
                                    const std::set<std::size_t>& skip = {},
-                                   const std::function<void(nlohmann::json&)>& vary = {}) {
+                                   const std::function<void(nlohmann::json&)>& vary = {},
+                                   int results_version = core::results_version) {
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   nlohmann::json campaign = nlohmann::json::parse(std::ifstream(JAM_TINY_CAMPAIGN));
   if (vary) {
     vary(campaign);
   }
-  const campaign::CampaignPlan plan = campaign::plan_campaign(campaign, JAM_TINY_CAMPAIGN);
+  const campaign::CampaignPlan plan =
+      campaign::plan_campaign(campaign, JAM_TINY_CAMPAIGN, true, results_version);
   const std::string path = (folder / (plan.name + ".h5")).string();
   campaign::Store store(path, plan);
   const campaign::JobFiles files(path);

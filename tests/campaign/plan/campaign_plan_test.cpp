@@ -53,12 +53,29 @@ TEST(CampaignPlan, LinearSweepEndpointsAndSeedsDiffer) {
 }
 
 TEST(CampaignPlan, TheIdentityIsTheFilesAndTheEnginesResultsVersion) {
-  const CampaignPlan plan = plan_campaign(campaign_with(json::array({compression_set()})), "c");
-  EXPECT_NE(plan.hash, content_hash(plan.canonical));
+  const json campaign = campaign_with(json::array({compression_set()}));
+  const CampaignPlan plan = plan_campaign(campaign, "c");
+  EXPECT_EQ(plan.results_version, core::results_version);
   EXPECT_EQ(
       plan.hash,
       content_hash(
           json{{"campaign", plan.canonical}, {"results_version", core::results_version}}.dump()));
+  EXPECT_EQ(plan.jobs[0].job.options.safety_factor, 0.4);
+  // A stored campaign of version 1 is re-planned as it ran: the file's hash alone, job hashes
+  // without the version, and the step 0.2 of the pair's limit where the file names none.
+  const CampaignPlan first = plan_campaign(campaign, "c", false, 1);
+  EXPECT_EQ(first.hash, content_hash(first.canonical));
+  EXPECT_EQ(first.jobs[0].hash,
+            content_hash(json{{"job", first.jobs[0].description}, {"start", nullptr}}.dump()));
+  EXPECT_NE(first.jobs[0].hash, plan.jobs[0].hash);
+  EXPECT_EQ(first.jobs[0].job.options.safety_factor, 0.2);
+  // A step the file names is the same in every version.
+  json named = campaign;
+  named["defaults"]["time_step"]["safety_factor"] = 0.3;
+  EXPECT_EQ(plan_campaign(named, "c", false, 1).jobs[0].job.options.safety_factor, 0.3);
+  EXPECT_EQ(plan_campaign(named, "c").jobs[0].job.options.safety_factor, 0.3);
+  EXPECT_THROW(plan_campaign(campaign, "c", false, core::results_version + 1), CampaignSpecError);
+  EXPECT_THROW(plan_campaign(campaign, "c", false, 0), CampaignSpecError);
 }
 
 TEST(CampaignPlan, SameFileSameJobsAndHashes) {
