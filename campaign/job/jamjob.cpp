@@ -104,14 +104,27 @@ Prepared prepare(const std::string& job_path, const std::string& start_path,
   if (!start_path.empty()) {
     start = jam::campaign::read_starting_specimen(start_path, job);
   }
+  const std::string start_identity = start_path.empty() ? "" : file_hash(start_path);
   identity = jam::campaign::content_hash(nlohmann::json{
       {"job", description},
-      {"start", start_path.empty() ? "" : file_hash(start_path)},
+      {"start", start_identity},
       {"results_version",
        jam::core::results_version}}.dump());
+  // Version 1 hashed the job and its start only.
+  const std::string first_version_identity = jam::campaign::content_hash(
+      nlohmann::json{{"job", description}, {"start", start_identity}}.dump());
   runner.emplace(job, start);  // refuses a stage list that cannot run
   if (std::filesystem::exists(checkpoint_path)) {
     jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);
+    if (state.job_identity == first_version_identity) {
+      throw std::invalid_argument(
+          checkpoint_path +
+          ": the checkpoint of this job by a jamjob of results version 1; this "
+          "one gives version " +
+          std::to_string(jam::core::results_version) +
+          " (core/system/results_version.hpp): finish it with the jamjob that began it, or give "
+          "another --checkpoint");
+    }
     if (!state.job_identity.empty() && state.job_identity != identity) {
       throw std::invalid_argument(checkpoint_path + ": the checkpoint of another job (job " +
                                   state.job_identity + ", not " + identity + " of " + job_path +

@@ -583,21 +583,20 @@ json canonical_campaign(const json& campaign) {
 CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool check_memory,
                            int results_version) {
   if (results_version < 1 || results_version > core::results_version) {
-    throw CampaignSpecError(source + ": a campaign of results version " +
-                            std::to_string(results_version) + "; this engine plans versions 1 to " +
-                            std::to_string(core::results_version) +
-                            " (a newer jamcampaign made it: read it with that one)");
+    throw CampaignSpecError(
+        source + ": a campaign of results version " + std::to_string(results_version) +
+        "; this engine plans versions 1 to " + std::to_string(core::results_version) +
+        (results_version < 1 ? " (no jamcampaign gives that version: the store's results_version "
+                               "attribute is damaged)"
+                             : " (a newer jamcampaign made it: read it with that one)"));
   }
   CampaignPlan plan;
   plan.source_file = source;
   plan.results_version = results_version;
   plan.canonical = canonical_campaign(campaign).dump();
   // The identity is the file's and the engine's: the same file run by an engine whose numbers
-  // differ (core/system/results_version.hpp) is another campaign. Version 1 hashed the file only.
-  plan.hash = content_hash(
-      results_version < 2
-          ? plan.canonical
-          : json{{"campaign", plan.canonical}, {"results_version", results_version}}.dump());
+  // differ (core/system/results_version.hpp) is another campaign.
+  plan.hash = campaign_hash(plan.canonical, results_version);
   const CampaignSpec spec = parse_campaign(campaign, source, plan);
   static const json whole = json::object();
   const JsonFields check(whole, "", source);  // for errors about the campaign as a whole
@@ -614,6 +613,14 @@ CampaignPlan plan_campaign(const json& campaign, const std::string& source, bool
   number_jobs(building, plan);
   build_jobs(building, plan, order);
   return plan;
+}
+
+std::string campaign_hash(const std::string& canonical, int results_version) {
+  // Version 1 hashed the file only.
+  return content_hash(
+      results_version < 2
+          ? canonical
+          : json{{"campaign", canonical}, {"results_version", results_version}}.dump());
 }
 
 CampaignPlan read_campaign_file(const std::string& path) {

@@ -76,6 +76,10 @@ struct CampaignPlan {
 CampaignPlan plan_campaign(const nlohmann::json& campaign, const std::string& source,
                            bool check_memory = true, int results_version = core::results_version);
 
+/// The identity of a campaign file (its canonical JSON) as planned by the engine of the given
+/// results version: content_hash of {canonical, version}, or of canonical alone for version 1.
+std::string campaign_hash(const std::string& canonical, int results_version);
+
 /// Reads, expands and validates a campaign file. Throws CampaignSpecError.
 CampaignPlan read_campaign_file(const std::string& path);
 

@@ -83,9 +83,9 @@ std::optional<Identity> stored_identity(const std::string& path) {
   const hid_t root = file.get();
   try {
     if (!has_attribute(root, "format")) {
-      return Identity{"(none)", "", "", "", 1};
+      return Identity{"(none)", "", "", ""};
     }
-    Identity id{read_string_attribute(root, "format"), "", "", "", 1};
+    Identity id{read_string_attribute(root, "format"), "", "", ""};
     if (id.format == store_format) {
       id.hash = read_string_attribute(root, "campaign_hash");
       id.name = read_string_attribute(root, "campaign_name");
@@ -124,6 +124,19 @@ StoreInspection inspect_store(const std::string& path, const CampaignPlan& plan)
   if (!S_ISREG(target.st_mode)) {
     throw StoreMismatch(refusal(path, kind_of(target.st_mode)));
   }
+  for (int version = 1; version <= core::results_version; ++version) {
+    if (version != plan.results_version &&
+        marker_names(path, campaign_hash(plan.canonical, version))) {
+      // Not opened either: an interrupted write of this campaign by another engine.
+      throw StoreMismatch(path + ": a store of this campaign whose last write, by a jamcampaign " +
+                          "of results version " + std::to_string(version) +
+                          ", was interrupted (its write marker " + write_marker(path) +
+                          " says so); this one gives version " +
+                          std::to_string(plan.results_version) +
+                          ": finish it with the jamcampaign that began it, or give another "
+                          "--store; it is left as it is");
+    }
+  }
   if (marker_names(path, plan.hash)) {
     // Never open a file whose metadata a kill may have left half-written: HDF5 can crash on it.
     return {StoreFinding::damaged_this_campaign,
@@ -139,7 +152,8 @@ StoreInspection inspect_store(const std::string& path, const CampaignPlan& plan)
     if (id->format != store_format) {
       throw StoreMismatch(refusal(path, "an HDF5 file but not a jamcampaign store"));
     }
-    if (id->hash != plan.hash && id->results_version != plan.results_version) {
+    if (id->results_version != plan.results_version &&
+        id->hash == campaign_hash(plan.canonical, static_cast<int>(id->results_version))) {
       throw StoreMismatch(path + ": this store of campaign '" + id->name + "' (from " + id->file +
                           ") was made by a jamcampaign whose results are version " +
                           std::to_string(id->results_version) + "; this one gives version " +

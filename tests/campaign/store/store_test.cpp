@@ -189,7 +189,7 @@ TEST_F(StoreTest, AStoreOfAnotherResultsVersionIsRefusedWithTheReason) {
     // campaign file, hashed without the engine's version, and no results_version attribute.
     silence_hdf5_errors();
     const Handle file(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open");
-    write_attribute(file.get(), "campaign_hash", std::string("0123456789abcdef"));
+    write_attribute(file.get(), "campaign_hash", campaign_hash(plan_->canonical, 1));
     ASSERT_GE(H5Adelete(file.get(), "results_version"), 0);
   }
   const auto size = fs::file_size(path_);
@@ -204,7 +204,27 @@ TEST_F(StoreTest, AStoreOfAnotherResultsVersionIsRefusedWithTheReason) {
         << what;
     EXPECT_NE(what.find("left as it is"), std::string::npos) << what;
   }
+  // Interrupted by the engine of version 1: refused without being opened, with the reason.
+  std::ofstream(write_marker(path_)) << campaign_hash(plan_->canonical, 1) << "\n";
+  try {
+    Store store(path_, *plan_);
+    FAIL() << "an interrupted store of another results version was opened";
+  } catch (const StoreMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("by a jamcampaign of results version 1, was interrupted"),
+              std::string::npos)
+        << e.what();
+  }
   EXPECT_EQ(fs::file_size(path_), size);
+  // Another campaign's store of version 1 is another campaign's, whatever its version.
+  fs::remove(write_marker(path_));
+  nlohmann::json other = nlohmann::json::parse(plan_->canonical);
+  other["seed"] = 99;
+  try {
+    Store store(path_, plan_campaign(other, "other.json"));
+    FAIL() << "another campaign's store was opened";
+  } catch (const StoreMismatch& e) {
+    EXPECT_NE(std::string(e.what()).find("holds campaign 'tiny'"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(StoreTest, TheStoreRecordsItsResultsVersion) {
