@@ -49,4 +49,4 @@ campaign_run_test(damaged_job_files_heal heal_test.sh tiny.json 180)
 # another campaign's store refused with 2 and no MPI_Abort.
 campaign_run_test(exit_statuses exit_status_test.sh tiny.json 300)
 # Watching a run: jamcampaign --status on a running, a stopped and a complete campaign.
-campaign_run_test(status_of_a_running_campaign status_test.sh tiny.json 240)
+campaign_run_test(status_of_a_running_campaign status_test.sh tiny-long.json 240)

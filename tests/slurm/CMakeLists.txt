@@ -3,6 +3,6 @@
 if(TARGET jamcampaign)
   add_test(NAME slurm_localhost
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_localhost_test.sh $<TARGET_FILE:jamcampaign>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/slurm-tiny.json)
+                   ${PROJECT_SOURCE_DIR}/tests/campaign/campaigns/tiny-long.json)
   set_tests_properties(slurm_localhost PROPERTIES SKIP_RETURN_CODE 77 LABELS slurm TIMEOUT 300)
 endif()

@@ -40,8 +40,8 @@ trap cleanup EXIT
 trap 'exit 1' TERM INT HUP  # so that a killed test still stops its daemons
 
 # wait_for SECONDS COMMAND...: true once COMMAND succeeds, false if it never does in time. It looks
-# five times a second: the campaign (campaigns/slurm-tiny.json, jobs of about 3 s) is over in
-# seconds and is to be caught mid-run.
+# five times a second: the campaign (tests/campaign/campaigns/tiny-long.json, jobs of about 3 s)
+# is over in seconds and is to be caught mid-run.
 wait_for() {
   local tries=$(($1 * 5)) i
   shift
