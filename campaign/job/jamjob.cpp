@@ -105,14 +105,9 @@ Prepared prepare(const std::string& job_path, const std::string& start_path,
     start = jam::campaign::read_starting_specimen(start_path, job);
   }
   const std::string start_identity = start_path.empty() ? "" : file_hash(start_path);
-  identity = jam::campaign::content_hash(nlohmann::json{
-      {"job", description},
-      {"start", start_identity},
-      {"results_version",
-       jam::core::results_version}}.dump());
-  // Version 1 hashed the job and its start only.
-  const std::string first_version_identity = jam::campaign::content_hash(
-      nlohmann::json{{"job", description}, {"start", start_identity}}.dump());
+  identity = jam::campaign::job_hash(description, start_identity, jam::core::results_version);
+  const std::string first_version_identity =
+      jam::campaign::job_hash(description, start_identity, 1);
   runner.emplace(job, start);  // refuses a stage list that cannot run
   if (std::filesystem::exists(checkpoint_path)) {
     jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);

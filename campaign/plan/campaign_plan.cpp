@@ -533,13 +533,7 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
   check_job_size(b, s, job, start_phi);
   job.estimated_steps = estimated_steps(job.job, start_phi);
   b.final_phi[job.index] = estimated_final_solid_fraction(job.job, start_phi);
-  // Version 1 hashed the job and its start only.
-  job.hash = content_hash(plan.results_version < 2
-                              ? json{{"job", job.description}, {"start", start}}.dump()
-                              : json{{"job", job.description},
-                                     {"start", start},
-                                     {"results_version", plan.results_version}}
-                                    .dump());
+  job.hash = job_hash(job.description, start, plan.results_version);
   const auto [it, fresh] = b.job_by_hash.emplace(job.hash, job.index);
   if (!fresh) {
     const PlannedJob& twin = plan.jobs[it->second];

@@ -50,4 +50,12 @@ double seeded_draw(std::uint64_t seed, std::string_view set, std::string_view pa
   return static_cast<double>(splitmix64(h) >> 11) * 0x1.0p-53;
 }
 
+std::string job_hash(const nlohmann::json& job, const nlohmann::json& start, int results_version) {
+  nlohmann::json identity = {{"job", job}, {"start", start}};
+  if (results_version >= 2) {
+    identity["results_version"] = results_version;
+  }
+  return content_hash(identity.dump());
+}
+
 }  // namespace jam::campaign
