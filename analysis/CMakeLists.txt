@@ -8,7 +8,9 @@ jam_library(analysis
   jamming/minimal_jamming_density.cpp
   critical/steady_state.cpp
   critical/critical_state_line.cpp
-  critical/compression_line_distance.cpp
+  critical/loosest_jammed_line.cpp
+  critical/line_coincidence.cpp
+  statistics/student_t.cpp
   envelope/octahedral_plane.cpp
   envelope/failure_criteria.cpp
   envelope/failure_envelopes.cpp

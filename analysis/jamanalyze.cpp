@@ -85,12 +85,18 @@ std::filesystem::file_time_type start_output(const std::string& out) {
 }
 
 // The single-store report: report.md, report.json, tables and figures.
-void report(const std::string& store_path, const std::vector<std::string>& exports,
-            const std::string& out) {
+void report(const std::string& store_path, const std::vector<std::string>& merged,
+            const std::vector<std::string>& exports, const std::string& out) {
   const jam::campaign::StoreReader store(store_path);
+  std::vector<std::unique_ptr<jam::campaign::StoreReader>> readers;
+  std::vector<const jam::campaign::StoreReader*> others;
+  for (const auto& path : merged) {  // every store opens before anything is written
+    readers.push_back(std::make_unique<jam::campaign::StoreReader>(path));
+    others.push_back(readers.back().get());
+  }
+  const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store, others);
   const auto since = start_output(out);
   export_specimens(store, exports, out);
-  const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store);
   std::vector<std::string> notes;
   const auto figures = jam::analysis::write_figures(analysis, out, notes);
   jam::analysis::write_report_files(analysis, out, figures);
@@ -186,7 +192,7 @@ int main(int argc, char** argv) {
   jam::cli::describe_program(app, jam::core::version_text("jamanalyze"), exit_statuses);
   std::string store_path, out = "analysis";
   auto* store_option = app.add_option("store", store_path, "campaign store (HDF5)");
-  std::vector<std::string> exports, compared;
+  std::vector<std::string> exports, compared, merged;
   double throughput = 0.0;
   app.add_option("--out", out,
                  "output folder (report.json, report.md, tables/, figures/; with --compare "
@@ -198,13 +204,19 @@ int main(int argc, char** argv) {
                      "SET.INDEX.SPECIMEN.vtu and .box.vtu (ParaView), .h5md (MDAnalysis), "
                      ".dump (OVITO, LAMMPS read_dump) and .data (LAMMPS read_data); "
                      "repeatable (several: also specimens.pvd)");
+  auto* with_option = app.add_option(
+      "--with", merged,
+      "STORE.h5: analyse this store's jobs together with those of STORE (a study split into "
+      "campaigns, e.g. compression tests in one and shear tests in another, of the same grains; "
+      "set names must differ); repeatable");
   auto* compare_option =
       app.add_option("--compare", compared,
                      "REF.h5 CAND.h5 [CAND.h5 ...]: the error of each answer of each candidate "
                      "store against the reference store, against its cost")
           ->expected(2, std::numeric_limits<int>::max())
           ->excludes(store_option)
-          ->excludes(export_option);
+          ->excludes(export_option)
+          ->excludes(with_option);
   auto* throughput_option =
       app.add_option("--throughput", throughput,
                      "particle-steps per second of one core: cost = particle-steps / throughput "
@@ -226,7 +238,7 @@ int main(int argc, char** argv) {
       compare(compared, out,
               throughput_option->count() > 0 ? std::optional<double>(throughput) : std::nullopt);
     } else if (!store_path.empty()) {
-      report(store_path, exports, out);
+      report(store_path, merged, exports, out);
     } else {
       throw std::invalid_argument("a store (STORE --out DIR) or --compare REF CAND ... needed");
     }

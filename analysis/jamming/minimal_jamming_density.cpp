@@ -18,8 +18,31 @@ struct Plateau {
   double knee;
   double slope;
   double mean;
+  double minimal;  // the lower quantile of the plateau's φ_j
   std::size_t tests;
 };
+
+// The q-quantile of the values, linear between order statistics (type 7).
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double h = q * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+// Standard deviation of the estimates (at least 2).
+double spread(const std::vector<double>& estimates) {
+  double mean = 0.0;
+  for (double e : estimates) {
+    mean += e / static_cast<double>(estimates.size());
+  }
+  double variance = 0.0;
+  for (double e : estimates) {
+    variance += (e - mean) * (e - mean) / static_cast<double>(estimates.size() - 1);
+  }
+  return std::sqrt(variance);
+}
 
 /// The two-segment fit over candidate knees, on tests sorted by φ_0. Suffix sums over the tests
 /// above each candidate give every candidate's residual in O(1).
@@ -73,12 +96,14 @@ std::optional<Plateau> find_plateau(const std::vector<Test>& tests,
     return std::nullopt;
   }
   double plateau_sum = 0.0;
+  std::vector<double> plateau_phi_j;
   for (std::size_t i = 0; i <= *best; ++i) {
     plateau_sum += tests[i].second;
+    plateau_phi_j.push_back(tests[i].second);
   }
   const std::size_t plateau_tests = *best + 1;
   return Plateau{tests[*best].first, best_slope, plateau_sum / static_cast<double>(plateau_tests),
-                 plateau_tests};
+                 quantile(plateau_phi_j, options.minimal_quantile), plateau_tests};
 }
 
 std::optional<Plateau> sort_and_find(std::vector<Test> tests,
@@ -96,6 +121,9 @@ MinimalJammingDensity minimal_jamming_density(const std::vector<double>& initial
     throw std::invalid_argument(
         "minimal_jamming_density: initial_solid_fraction and jamming_solid_fraction differ in "
         "length");
+  }
+  if (!(options.minimal_quantile >= 0.0 && options.minimal_quantile <= 1.0)) {
+    throw std::invalid_argument("minimal_jamming_density: minimal_quantile must lie in [0, 1]");
   }
   std::vector<Test> tests;
   for (std::size_t k = 0; k < initial_solid_fraction.size(); ++k) {
@@ -115,12 +143,13 @@ MinimalJammingDensity minimal_jamming_density(const std::vector<double>& initial
     return result;
   }
   result.phi_jm = plateau->mean;
+  result.phi_jm_minimal = plateau->minimal;
   result.knee = plateau->knee;
   result.slope = plateau->slope;
   result.plateau_tests = plateau->tests;
 
   std::mt19937_64 engine(options.seed);
-  std::vector<double> estimates;
+  std::vector<double> estimates, minimal_estimates;
   std::vector<Test> resample(tests.size());
   for (std::size_t b = 0; b < options.bootstrap_resamples; ++b) {
     for (Test& t : resample) {
@@ -128,19 +157,13 @@ MinimalJammingDensity minimal_jamming_density(const std::vector<double>& initial
     }
     if (const std::optional<Plateau> p = sort_and_find(resample, options)) {
       estimates.push_back(p->mean);
+      minimal_estimates.push_back(p->minimal);
     }
   }
   result.bootstrap_resamples = estimates.size();
   if (estimates.size() >= 2) {
-    double mean = 0.0;
-    for (double e : estimates) {
-      mean += e / static_cast<double>(estimates.size());
-    }
-    double variance = 0.0;
-    for (double e : estimates) {
-      variance += (e - mean) * (e - mean) / static_cast<double>(estimates.size() - 1);
-    }
-    result.standard_error = std::sqrt(variance);
+    result.standard_error = spread(estimates);
+    result.minimal_standard_error = spread(minimal_estimates);
   }
   return result;
 }

@@ -43,6 +43,13 @@ Answer jamming_density_at(const CampaignAnalysis& a, const std::string& name, do
     answer.detail = "no compression test";
     return answer;
   }
+  if (std::abs(test->phi_0 - phi_0) > reference_phi_0_tolerance) {
+    char far[120];
+    std::snprintf(far, sizeof far, "no test within %.2g of this phi_0 (the nearest: %.4f)",
+                  reference_phi_0_tolerance, test->phi_0);
+    answer.detail = far;
+    return answer;
+  }
   char detail[160];
   std::snprintf(detail, sizeof detail, "%s %zu, phi_0 = %.4f%s", test->label.set.c_str(),
                 test->label.set_index, test->phi_0,
@@ -96,6 +103,9 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
   std::vector<Answer> answers;
   answers.push_back(whole("phi_jm", a.phi_jm.phi_jm, a.phi_jm.standard_error,
                           std::to_string(a.phi_jm.plateau_tests) + " tests on the plateau"));
+  answers.push_back(
+      whole("phi_jm_minimal", a.phi_jm.phi_jm_minimal, a.phi_jm.minimal_standard_error,
+            "10 % quantile of " + std::to_string(a.phi_jm.plateau_tests) + " plateau tests"));
   answers.push_back(jamming_density_at(a, "phi_j_0.5233", paper::reference_compressions[0].phi_0));
   answers.push_back(jamming_density_at(a, "phi_j_0.5762", paper::reference_compressions[1].phi_0));
   answers.push_back(
@@ -104,8 +114,11 @@ std::vector<Answer> campaign_answers(const CampaignAnalysis& a) {
   answers.push_back(stress_ratio_at(a, "M_b0", 0.0));
   answers.push_back(stress_ratio_at(a, "M_b0.5", 0.5));
   answers.push_back(stress_ratio_at(a, "M_b1", 1.0));
-  answers.push_back(whole("csl_distance_mean", a.csl_vs_loosest_jammed.mean_abs_dphi, NAN,
-                          std::to_string(a.csl_vs_loosest_jammed.compared) + " critical states"));
+  const LineCoincidence& line = a.csl_vs_loosest_jammed;
+  answers.push_back(whole("csl_signed_mean_dphi", line.signed_mean_dphi,
+                          line.signed_mean_dphi_error,
+                          std::to_string(line.compared) + " critical states, " +
+                              std::to_string(line.outside_line) + " beyond the line"));
   std::size_t liquefied = 0;
   for (const auto& s : a.critical_states) {
     liquefied += s.liquefied;
@@ -145,9 +158,13 @@ const std::string& answer_definition(const std::string& name) {
       {"M_b0", "critical q/p' at b = 0 on the Mohr-Coulomb envelope, 6 sin phi/(3 - sin phi)"},
       {"M_b0.5", "critical q/p' at b = 0.5 on the Mohr-Coulomb envelope, sqrt(3) sin phi"},
       {"M_b1", "critical q/p' at b = 1 on the Mohr-Coulomb envelope, 6 sin phi/(3 + sin phi)"},
-      {"csl_distance_mean",
-       "mean |phi_state - phi_line(p')| of the steady critical states from "
-       "the loosest jammed compression line; no statistical error"},
+      {"phi_jm_minimal",
+       "the paper's 'minimal possible' jamming density: the 10 % quantile of the plateau tests' "
+       "phi_j (Eq. 4, C = Z4; linear between order statistics), error by the same bootstrap"},
+      {"csl_signed_mean_dphi",
+       "mean phi_state - phi_LJ(p'_state) of the steady critical states within the loosest "
+       "jammed line (the plateau tests' measured branches averaged at equal p'), negative = "
+       "looser; error sqrt(sd^2/n + mean line error^2)"},
       {"liquefied_fraction", "liquefied shear tests over all shear tests; no statistical error"},
       {"paired_phi_j",
        "mean over compression tests of the same job (set, index) of "

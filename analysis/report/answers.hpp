@@ -28,12 +28,18 @@ struct Answer {
   std::string systematic_basis;  ///< what the systematic error adds up; empty without one
 };
 
-/// The answers of a campaign, in this order: phi_jm; phi_j_0.5233 and phi_j_0.5762 (Eq. 4 with
+/// How near φ_0 a compression test must lie to stand for one of the paper's (0.5233, 0.5762).
+inline constexpr double reference_phi_0_tolerance = 0.01;
+
+/// The answers of a campaign, in this order: phi_jm (the plateau mean); phi_jm_minimal (its 10 %
+/// quantile, the paper's "minimal possible" reading); phi_j_0.5233 and phi_j_0.5762 (Eq. 4 with
 /// C = Z⁴ of reference_test at that φ_0; error: the fit's standard error and the scatter of
-/// single tests about φ_jm's constant-then-linear φ_j(φ_0), in quadrature); friction_angle_deg
+/// single tests about φ_jm's constant-then-linear φ_j(φ_0), in quadrature; none when no test lies
+/// within reference_phi_0_tolerance of that φ_0); friction_angle_deg
 /// (Mohr–Coulomb, degrees); M_b0, M_b0.5, M_b1 (critical q/p' of the Mohr–Coulomb fit at
 /// b = 0, 0.5, 1, envelope/stress_ratio.hpp, error propagated from that of sin φ);
-/// csl_distance_mean (mean |Δφ| of the critical states from the loosest jammed line, no error);
+/// csl_signed_mean_dphi (the steady critical states' mean signed Δφ from the loosest jammed
+/// line, with its error: csl_vs_loosest_jammed);
 /// liquefied_fraction (liquefied shear tests over all shear tests, no error). Each carries the
 /// systematic error the campaign file states for it.
 std::vector<Answer> campaign_answers(const CampaignAnalysis& analysis);

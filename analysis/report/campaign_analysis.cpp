@@ -48,8 +48,8 @@ Eigen::Vector3d principal_of(const std::array<double, 6>& s) {
   return {ascending[2], ascending[1], ascending[0]};
 }
 
-JobLabel label_of(const StoredJob& job) {
-  return {job.set, job.set_index, job.index};
+JobLabel label_of(const StoredJob& job, const campaign::StoreReader& store) {
+  return {job.set, job.set_index, job.index, job.grains, store.path()};
 }
 
 // Eq. 4 on the jammed branch: the rows with a load-bearing network (Z⁴ > 0). In a fast
@@ -67,7 +67,8 @@ JammingFit fit_on_network(const CompressionTest& test, const std::vector<double>
   return fit_jamming(f, p, c);
 }
 
-void add_compression(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
+void add_compression(CampaignAnalysis& a, const campaign::StoreReader& store,
+                     const StoredJob& stored, const core::Job& job,
                      const std::vector<core::Row>& rows) {
   const auto inserts = stages_of<core::InsertStage>(job);
   for (const std::size_t k : stages_of<core::IsotropicStage>(job)) {
@@ -76,7 +77,7 @@ void add_compression(CampaignAnalysis& a, const StoredJob& stored, const core::J
       continue;
     }
     CompressionTest test;
-    test.label = label_of(stored);
+    test.label = label_of(stored, store);
     test.phi_0 = std::get<core::InsertStage>(job.stages[inserts.front()]).solid_fraction;
     test.strain_rate = stage.strain_rate;
     // The loading only: rows up to the largest φ (a relaxation after it keeps the volume).
@@ -101,14 +102,14 @@ void add_compression(CampaignAnalysis& a, const StoredJob& stored, const core::J
   }
 }
 
-void add_unloading(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
-                   const std::vector<core::Row>& rows) {
+void add_unloading(CampaignAnalysis& a, const campaign::StoreReader& store, const StoredJob& stored,
+                   const core::Job& job, const std::vector<core::Row>& rows) {
   for (const std::size_t k : stages_of<core::IsotropicStage>(job)) {
     if (std::get<core::IsotropicStage>(job.stages[k]).strain_rate >= 0.0) {
       continue;
     }
     UnloadingCurve curve;
-    curve.label = label_of(stored);
+    curve.label = label_of(stored, store);
     for (const auto& r : rows_of_stage(rows, k)) {
       curve.phi.push_back(r.solid_fraction);
       curve.pressure.push_back(r.pressure);
@@ -118,7 +119,8 @@ void add_unloading(CampaignAnalysis& a, const StoredJob& stored, const core::Job
 }
 
 // Insert, relax at μ_0 > 0, then a relaxation at another friction: the varying-friction map.
-void add_friction_point(CampaignAnalysis& a, const StoredJob& stored, const core::Job& job,
+void add_friction_point(CampaignAnalysis& a, const campaign::StoreReader& store,
+                        const StoredJob& stored, const core::Job& job,
                         const std::vector<core::Row>& rows) {
   const auto relaxes = stages_of<core::RelaxStage>(job);
   const auto inserts = stages_of<core::InsertStage>(job);
@@ -128,7 +130,7 @@ void add_friction_point(CampaignAnalysis& a, const StoredJob& stored, const core
     return;
   }
   FrictionPoint point;
-  point.label = label_of(stored);
+  point.label = label_of(stored, store);
   point.phi_0l = std::get<core::InsertStage>(job.stages[inserts.front()]).solid_fraction;
   point.mu_0 = first.friction;
   point.pressure = ended.back().pressure;
@@ -136,8 +138,9 @@ void add_friction_point(CampaignAnalysis& a, const StoredJob& stored, const core
   a.friction.push_back(point);
 }
 
-void add_specimens(CampaignAnalysis& a, const StoredJob& stored, campaign::JobRole role,
-                   const core::Job& job, const std::vector<core::Row>& rows) {
+void add_specimens(CampaignAnalysis& a, const campaign::StoreReader& store, const StoredJob& stored,
+                   campaign::JobRole role, const core::Job& job,
+                   const std::vector<core::Row>& rows) {
   for (const std::size_t k : stages_of<core::SaveStage>(job)) {
     const core::Row* last = nullptr;
     for (const auto& r : rows) {
@@ -146,8 +149,9 @@ void add_specimens(CampaignAnalysis& a, const StoredJob& stored, campaign::JobRo
       }
     }
     if (last) {
-      a.specimens.push_back({label_of(stored), role, std::get<core::SaveStage>(job.stages[k]).name,
-                             last->solid_fraction, last->pressure, last->non_rattler_coordination});
+      a.specimens.push_back({label_of(stored, store), role,
+                             std::get<core::SaveStage>(job.stages[k]).name, last->solid_fraction,
+                             last->pressure, last->non_rattler_coordination});
     }
   }
 }
@@ -166,8 +170,9 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     return;
   }
   CriticalState state;
-  state.label = label_of(stored);
+  state.label = label_of(stored, store);
   state.b = stage.b;
+  state.axial_rate = stage.axial_rate;
   if (stored.source_index >= 0) {
     state.source_set = store.jobs().at(static_cast<std::size_t>(stored.source_index)).set;
   }
@@ -205,6 +210,11 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     }
     state.phi = state.steady.means.at("phi");
     state.pressure = state.steady.pressure.mean;
+    if (state.steady.status == SteadyStateStatus::steady) {
+      state.pressure_error =
+          std::abs(state.pressure) * std::hypot(state.steady.pressure.relative_scatter,
+                                                0.5 * state.steady.pressure.relative_trend);
+    }
     state.deviatoric = state.steady.deviatoric.mean;
     state.principal = principal_of(mean);
   } else {
@@ -221,7 +231,104 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
   a.critical_states.push_back(std::move(state));
 }
 
-void fit_campaign(CampaignAnalysis& a) {
+// The plateau tests' branches: each test's rows (φ, p').
+std::vector<CompressionBranch> plateau_branches(const CampaignAnalysis& a) {
+  std::vector<CompressionBranch> branches;
+  for (const auto& t : a.compressions) {
+    if (t.on_plateau) {
+      branches.push_back({t.phi, t.pressure});
+    }
+  }
+  return branches;
+}
+
+// Eq. 4 at φ_j = φ_jm: p_0 and γ_p the plateau tests' means, C their mean Z⁴ at the same
+// φ − φ_j (each test's Z⁴ interpolated linearly in φ on its rows), sampled every 2e-4 in φ from
+// φ_jm over the span every plateau test covers above its own φ_j.
+std::pair<std::vector<double>, std::vector<double>> eq4_line_at(const CampaignAnalysis& a,
+                                                                double phi_jm) {
+  JammingLaw law{phi_jm, 0.0, 0.0};
+  std::vector<const CompressionTest*> tests;
+  double span = std::numeric_limits<double>::infinity();
+  for (const auto& t : a.compressions) {
+    if (t.on_plateau) {
+      tests.push_back(&t);
+      law.p_0 += t.fit_z4.law.p_0;
+      law.gamma_p += t.fit_z4.law.gamma_p;
+      span = std::min(span, t.phi.back() - t.fit_z4.law.phi_j);
+    }
+  }
+  std::pair<std::vector<double>, std::vector<double>> line;
+  if (tests.empty() || !(span > 0.0)) {
+    return line;
+  }
+  law.p_0 /= static_cast<double>(tests.size());
+  law.gamma_p /= static_cast<double>(tests.size());
+  for (double excess = 2e-4; excess <= span; excess += 2e-4) {
+    double coordination = 0.0;
+    for (const CompressionTest* t : tests) {
+      const double phi = t->fit_z4.law.phi_j + excess;
+      const auto above = std::lower_bound(t->phi.begin(), t->phi.end(), phi);
+      const std::size_t hi = std::clamp<std::size_t>(above - t->phi.begin(), 1, t->phi.size() - 1);
+      const double w = (phi - t->phi[hi - 1]) / (t->phi[hi] - t->phi[hi - 1]);
+      coordination +=
+          (t->z4[hi - 1] + w * (t->z4[hi] - t->z4[hi - 1])) / static_cast<double>(tests.size());
+    }
+    const double p = jamming_pressure(law, phi_jm + excess, coordination);
+    if (p > 0.0 && (line.second.empty() || p > line.second.back())) {
+      line.first.push_back(phi_jm + excess);
+      line.second.push_back(p);
+    }
+  }
+  return line;
+}
+
+// The steady critical states against the loosest jammed line and against Eq. 4 at φ_jm.
+void compare_with_lines(CampaignAnalysis& a) {
+  std::vector<StatePoint> states;
+  for (std::size_t k = 0; k < a.critical_states.size(); ++k) {
+    const auto& s = a.critical_states[k];
+    if (s.steady.status == SteadyStateStatus::steady && s.pressure > 0.0) {
+      a.steady_states.push_back(k);
+      states.push_back({s.phi, s.pressure, s.pressure_error});
+    }
+  }
+  const std::vector<CompressionBranch> branches = plateau_branches(a);
+  if (branches.empty()) {
+    a.missing.push_back(
+        "no plateau of phi_j(phi_0): no loosest jammed line, no "
+        "csl_vs_loosest_jammed");
+    return;
+  }
+  try {
+    a.loosest_jammed_line.emplace(branches, jamming_threshold_pressure);
+  } catch (const std::invalid_argument& e) {
+    a.missing.push_back(std::string("loosest jammed line: ") + e.what());
+    return;
+  }
+  const LoosestJammedLine& line = *a.loosest_jammed_line;
+  // Samples for the table and figure: 200 steps evenly in ln p' over the measured range.
+  if (line.measured_to() > line.measured_from()) {
+    const double from = std::log(line.measured_from()), to = std::log(line.measured_to());
+    for (int k = 0; k <= 200; ++k) {
+      const double p = k == 200 ? line.measured_to() : std::exp(from + (to - from) * k / 200.0);
+      if (const auto point = line.at(p)) {
+        a.loosest_jammed_samples.push_back({p, point->solid_fraction, point->standard_error});
+      }
+    }
+  }
+  if (!states.empty()) {
+    a.csl_vs_loosest_jammed = coincidence_with_line(line, states);
+  }
+  a.eq4_line_at_phi_jm = eq4_line_at(a, a.phi_jm.phi_jm);
+  if (a.eq4_line_at_phi_jm.first.size() >= 2 && !states.empty()) {
+    const LoosestJammedLine eq4({{a.eq4_line_at_phi_jm.first, a.eq4_line_at_phi_jm.second}}, 0.0);
+    a.csl_vs_eq4_line = coincidence_with_line(eq4, states);
+  }
+}
+
+// φ_j of the compression tests, φ_jm and its plateau, the loosest and densest tests.
+void fit_jamming_answers(CampaignAnalysis& a) {
   std::vector<double> phi_0, phi_j;
   std::vector<std::size_t> long_tests;
   for (std::size_t k = 0; k < a.compressions.size(); ++k) {
@@ -245,8 +352,17 @@ void fit_campaign(CampaignAnalysis& a) {
     };
     a.loosest = *std::min_element(long_tests.begin(), long_tests.end(), by_phi_j);
     a.densest = *std::max_element(long_tests.begin(), long_tests.end(), by_phi_j);
+    if (a.phi_jm.reason.empty()) {
+      for (const std::size_t k : long_tests) {
+        a.compressions[k].on_plateau = a.compressions[k].phi_0 <= a.phi_jm.knee;
+      }
+    }
   }
+}
 
+// The critical state line, the envelopes, and the states against the loosest jammed line.
+void fit_campaign(CampaignAnalysis& a) {
+  compare_with_lines(a);
   std::vector<double> phi, pressure;
   std::vector<Eigen::Vector3d> principal;
   for (const auto& s : a.critical_states) {
@@ -281,45 +397,6 @@ void fit_campaign(CampaignAnalysis& a) {
                                                 : "matsuoka_nakai";
     }
   }
-  if (!a.loosest) {
-    a.missing.push_back("no loosest-jammed compression line: no csl_vs_loosest_jammed");
-    return;
-  }
-  // The loosest jammed line: its jammed branch, made monotone in p' (a running maximum).
-  const auto& loosest = a.compressions[*a.loosest];
-  std::vector<double> curve_phi, curve_p;
-  for (std::size_t k = 0; k < loosest.phi.size(); ++k) {
-    const double p = loosest.pressure[k];
-    if (p >= jamming_threshold_pressure && (curve_p.empty() || p > curve_p.back())) {
-      curve_phi.push_back(loosest.phi[k]);
-      curve_p.push_back(p);
-    }
-  }
-  // Sheared at constant volume, dense specimens end above the compression's last p': continue
-  // the line with its Eq. 4 fit (C = Z⁴), Z⁴ carried on linearly in φ from the last quarter of
-  // the branch, up to twice the largest critical p'.
-  a.loosest_line_measured_to = curve_p.empty() ? 0.0 : curve_p.back();
-  const double highest = *std::max_element(pressure.begin(), pressure.end());
-  if (loosest.fit_z4.converged && curve_p.size() >= 8 && highest > curve_p.back()) {
-    const std::size_t n = loosest.phi.size(), from = n - std::max<std::size_t>(n / 4, 4);
-    const core::StraightLine z4 = core::least_squares_line(std::span(loosest.phi).subspan(from),
-                                                           std::span(loosest.z4).subspan(from));
-    for (double f = curve_phi.back() + 1e-4; f < 0.74; f += 1e-4) {
-      const double p = jamming_pressure(loosest.fit_z4.law, f, z4.intercept + z4.slope * f);
-      if (!(p > curve_p.back())) {
-        break;
-      }
-      curve_phi.push_back(f);
-      curve_p.push_back(p);
-      if (p > 2.0 * highest) {
-        break;
-      }
-    }
-  }
-  a.loosest_line = {curve_phi, curve_p};
-  if (curve_p.size() >= 2) {
-    a.csl_vs_loosest_jammed = distance_to_compression_line(curve_phi, curve_p, phi, pressure);
-  }
 }
 
 }  // namespace
@@ -340,7 +417,10 @@ const CompressionTest* reference_test(const CampaignAnalysis& a, double phi_0) {
   return best;
 }
 
-CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
+namespace {
+
+// Every finished job of the store read by its role; nothing fitted yet.
+CampaignAnalysis read_campaign(const campaign::StoreReader& store) {
   CampaignAnalysis a;
   a.store_path = store.path();
   a.campaign_name = store.campaign_name();
@@ -393,13 +473,13 @@ CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
     const campaign::JobRole role = stored.role.value_or(plan.jobs[stored.index].role);
     switch (role) {
       case campaign::JobRole::compression_test:
-        add_compression(a, stored, job, rows);
+        add_compression(a, store, stored, job, rows);
         break;
       case campaign::JobRole::loose_specimen:
-        add_unloading(a, stored, job, rows);
+        add_unloading(a, store, stored, job, rows);
         break;
       case campaign::JobRole::varying_friction:
-        add_friction_point(a, stored, job, rows);
+        add_friction_point(a, store, stored, job, rows);
         break;
       case campaign::JobRole::shear_test:
         add_critical_state(a, store, stored, job, rows);
@@ -408,13 +488,79 @@ CampaignAnalysis analyse_campaign(const campaign::StoreReader& store) {
       case campaign::JobRole::other:
         break;
     }
-    add_specimens(a, stored, role, job, rows);
+    add_specimens(a, store, stored, role, job, rows);
   }
   a.loading_rates.assign(rates.begin(), rates.end());
   if (a.pending > 0) {
     a.missing.push_back(std::to_string(a.pending) + " of " + std::to_string(a.jobs) +
                         " jobs not run yet: the answers cover the finished ones");
   }
+  return a;
+}
+
+// The set names of a store's jobs.
+std::set<std::string> set_names(const campaign::StoreReader& store) {
+  std::set<std::string> names;
+  for (const auto& job : store.jobs()) {
+    names.insert(job.set);
+  }
+  return names;
+}
+
+// Appends the jobs read from another store to a.
+void merge(CampaignAnalysis& a, CampaignAnalysis&& other) {
+  const auto append = [](auto& to, auto& from) {
+    to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
+  };
+  a.merged_store_paths.push_back(other.store_path);
+  a.jobs += other.jobs;
+  a.done += other.done;
+  a.failed += other.failed;
+  a.pending += other.pending;
+  append(a.failures, other.failures);
+  a.smallest_specimen = std::min(a.smallest_specimen, other.smallest_specimen);
+  a.largest_specimen = std::max(a.largest_specimen, other.largest_specimen);
+  append(a.loading_rates, other.loading_rates);
+  std::sort(a.loading_rates.begin(), a.loading_rates.end());
+  a.loading_rates.erase(std::unique(a.loading_rates.begin(), a.loading_rates.end()),
+                        a.loading_rates.end());
+  append(a.compressions, other.compressions);
+  append(a.friction, other.friction);
+  append(a.specimens, other.specimens);
+  append(a.unloading, other.unloading);
+  append(a.critical_states, other.critical_states);
+  append(a.missing, other.missing);
+}
+
+}  // namespace
+
+CampaignAnalysis analyse_campaign(const campaign::StoreReader& store,
+                                  const std::vector<const campaign::StoreReader*>& others) {
+  CampaignAnalysis a = read_campaign(store);
+  std::set<std::string> sets = set_names(store);
+  for (const campaign::StoreReader* other : others) {
+    for (const auto& name : set_names(*other)) {
+      if (!sets.insert(name).second) {
+        throw campaign::StoreError(other->path() + ": its set " + name +
+                                   " is also a set of another store analysed with it; the "
+                                   "tables would not tell their jobs apart");
+      }
+    }
+    CampaignAnalysis more = read_campaign(*other);
+    const double low = 0.9 * static_cast<double>(a.smallest_specimen);
+    const double high = 1.1 * static_cast<double>(a.largest_specimen);
+    if (more.done > 0 && a.done > 0 &&
+        (static_cast<double>(more.largest_specimen) < low ||
+         static_cast<double>(more.smallest_specimen) > high)) {
+      throw campaign::StoreError(
+          other->path() + ": its specimens have " + std::to_string(more.smallest_specimen) +
+          " to " + std::to_string(more.largest_specimen) + " grains, those analysed with it " +
+          std::to_string(a.smallest_specimen) + " to " + std::to_string(a.largest_specimen) +
+          ": the answers depend on the size, so they are not analysed together");
+    }
+    merge(a, std::move(more));
+  }
+  fit_jamming_answers(a);
   fit_campaign(a);
   return a;
 }

@@ -6,12 +6,14 @@
 /// compression line, and the octahedral failure envelopes. Works on partial stores.
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "critical/compression_line_distance.hpp"
 #include "critical/critical_state_line.hpp"
+#include "critical/line_coincidence.hpp"
+#include "critical/loosest_jammed_line.hpp"
 #include "critical/steady_state.hpp"
 #include "envelope/failure_envelopes.hpp"
 #include "jamming/jamming_fit.hpp"
@@ -31,16 +33,21 @@ struct JobLabel {
   std::string set;
   std::size_t set_index = 0;
   std::size_t job = 0;
+  std::int64_t grains = 0;  ///< of its specimen
+  std::string store;        ///< the path of the store it was read from
 };
 
 /// One isotropic compression of a specimen inserted at φ_0.
 struct CompressionTest {
   JobLabel label;
   double phi_0 = 0.0;
-  double strain_rate = 0.0;                  ///< [1/s]
-  std::optional<double> phi_j_threshold;     ///< φ where p' first exceeds the threshold
-  JammingFit fit_z, fit_z4;                  ///< Eq. 4 with C = Z and with C = Z⁴
-  double final_pressure = 0.0;               ///< p' at the end of the compression
+  double strain_rate = 0.0;               ///< [1/s]
+  std::optional<double> phi_j_threshold;  ///< φ where p' first exceeds the threshold
+  JammingFit fit_z, fit_z4;               ///< Eq. 4 with C = Z and with C = Z⁴
+  double final_pressure = 0.0;            ///< p' at the end of the compression
+  /// A long-branch test at or below φ_jm's knee: one of the tests the loosest jammed line and
+  /// φ_jm are made of.
+  bool on_plateau = false;
   std::vector<double> phi, pressure, z, z4;  ///< the compression's rows
 };
 
@@ -70,9 +77,13 @@ struct CriticalState {
   JobLabel label;
   std::string source_set;  ///< the set whose specimen it sheared
   double b = 0.0;
-  SteadyState steady;  ///< the detector's verdict and window
+  double axial_rate = 0.0;  ///< ε̇_1 of the shear [1/s]
+  SteadyState steady;       ///< the detector's verdict and window
   bool liquefied = false;
   double phi = 0.0, pressure = 0.0, deviatoric = 0.0;  ///< window means (p' and q over E)
+  /// The uncertainty of p' over the steady window: p'·√(scatter² + (trend/2)²), the relative
+  /// rms scatter about its line and half its relative change across the window (0 unless steady).
+  double pressure_error = 0.0;
   Eigen::Vector3d principal = Eigen::Vector3d::Zero();  ///< σ1 ≥ σ2 ≥ σ3 of the mean stress / E
   std::optional<core::Outcome> runner_outcome;          ///< how the shear stage itself ended
   std::vector<double> axial_strain;                     ///< ε_1 of the stage, per row
@@ -101,12 +112,20 @@ struct CampaignAnalysis {
 
   std::vector<CriticalState> critical_states;
   CriticalStateLineFit critical_state_line;  ///< over the steady, not liquefied, states
-  CompressionLineDistance csl_vs_loosest_jammed;
-  /// The loosest jammed line the critical states are compared with: the loosest test's branch
-  /// (p' ≥ the jamming threshold, increasing), continued above loosest_line_measured_to by its
-  /// Eq. 4 fit.
-  std::pair<std::vector<double>, std::vector<double>> loosest_line;  ///< φ, p'
-  double loosest_line_measured_to = 0.0;
+  /// The further stores analysed with this one (analyse_campaign's others), in order.
+  std::vector<std::string> merged_store_paths;
+  /// The loosest jammed line: the plateau tests' measured branches averaged at equal p'; none
+  /// without a φ_jm plateau.
+  std::optional<LoosestJammedLine> loosest_jammed_line;
+  /// The line sampled for the table and figure 6: p', φ_LJ, its standard error.
+  std::vector<std::array<double, 3>> loosest_jammed_samples;
+  /// The steady critical states (in critical_states order) against the line.
+  LineCoincidence csl_vs_loosest_jammed;
+  /// The second reading: Eq. 4 at φ_j = φ_jm (p_0, γ_p the plateau tests' means, C their mean Z⁴
+  /// at the same φ − φ_j), sampled as (φ, p'), and the steady states against it (no line error).
+  std::pair<std::vector<double>, std::vector<double>> eq4_line_at_phi_jm;
+  LineCoincidence csl_vs_eq4_line;
+  std::vector<std::size_t> steady_states;  ///< indices into critical_states of the compared set
   EnvelopeFit mohr_coulomb, lade_duncan, matsuoka_nakai;
   FrictionAngle friction_angle;
   std::string best_envelope;         ///< the criterion of least rms radial residual
@@ -118,7 +137,14 @@ struct CampaignAnalysis {
 /// there is no compression test.
 const CompressionTest* reference_test(const CampaignAnalysis& analysis, double phi_0);
 
-/// Reads every finished job of the store and computes the answers.
-CampaignAnalysis analyse_campaign(const campaign::StoreReader& store);
+/// Reads every finished job of the store and computes the answers. With others, the jobs of
+/// those stores are read too and the answers computed over all of them: one study split into
+/// campaigns that each fit a session (e.g. compression tests in one, shear tests in another,
+/// for the critical states against the loosest jammed line of the same grains). The campaign's
+/// name, hash and systematic errors are the first store's. Throws campaign::StoreError when
+/// two stores hold a set of the same name (their tables would not tell the jobs apart) or when
+/// their specimen sizes do not overlap within 10 % (the answers depend on N).
+CampaignAnalysis analyse_campaign(const campaign::StoreReader& store,
+                                  const std::vector<const campaign::StoreReader*>& others = {});
 
 }  // namespace jam::analysis

@@ -167,11 +167,18 @@ void figure_2a(const CampaignAnalysis& a, Figures& f) {
     out << t.phi_0 << ' ' << t.fit_z4.law.phi_j << ' ' << t.fit_z4.standard_error.phi_j << ' '
         << t.fit_z.law.phi_j << ' ' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << '\n';
   }
-  const std::string this_campaign =
-      std::isfinite(a.phi_jm.phi_jm)
-          ? std::to_string(a.phi_jm.phi_jm) +
-                " w l lw 2 lc rgb 'black' t 'this campaign {/Symbol f}_{jm}', "
-          : "";
+  std::string this_campaign;
+  if (std::isfinite(a.phi_jm.phi_jm)) {
+    this_campaign = exact(a.phi_jm.phi_jm) +
+                    " w l lw 2 lc rgb 'black' t 'this campaign {/Symbol f}_{jm}, plateau mean (" +
+                    fixed(a.phi_jm.phi_jm, 4) + ")', ";
+  }
+  if (std::isfinite(a.phi_jm.phi_jm_minimal)) {
+    this_campaign += exact(a.phi_jm.phi_jm_minimal) +
+                     " w l lw 2 dt 3 lc rgb 'black' t 'this campaign {/Symbol f}_{jm}, minimal "
+                     "(10 % quantile, " +
+                     fixed(a.phi_jm.phi_jm_minimal, 4) + ")', ";
+  }
   std::string reference_points;
   for (const auto& r : paper::reference_compressions) {
     reference_points += written(r.phi_0) + " " + written(r.phi_j) + "\n";
@@ -317,35 +324,77 @@ std::string critical_state_line_item(const CampaignAnalysis& a) {
          "):1 w l lw 2 dt 2 lc rgb 'black' t 'critical state line (fit, over its points)'";
 }
 
-// Fig. 6: the critical states and liquefied ends against the loosest jammed line.
-void figure_6(const CampaignAnalysis& a, const std::string& lines, Figures& f) {
-  std::string continued;
-  if (a.loosest_line.first.size() >= 2) {
-    auto line = data_file(f.data("loosest_line.dat"));
-    for (std::size_t k = 0; k < a.loosest_line.first.size(); ++k) {
-      if (a.loosest_line.second[k] >= a.loosest_line_measured_to) {
-        line << a.loosest_line.first[k] << ' ' << a.loosest_line.second[k] << '\n';
-      }
+// Fig. 6: the critical states and liquefied ends against the loosest jammed line as measured
+// (the plateau tests' mean with its 95 % band) and against Eq. 4 at φ_jm.
+void figure_6(const CampaignAnalysis& a, Figures& f) {
+  std::string line_items;
+  if (a.loosest_jammed_samples.size() >= 2) {
+    auto band = data_file(f.data("fig6_band.dat"));
+    band << "# phi p': the band phi_LJ -+ 2 standard errors, a closed polygon\n";
+    const auto& samples = a.loosest_jammed_samples;
+    for (const auto& s : samples) {
+      band << s[1] - 2.0 * (std::isfinite(s[2]) ? s[2] : 0.0) << ' ' << s[0] << '\n';
     }
-    continued =
-        ", 'data/loosest_line.dat' w l lw 2 dt 2 lc rgb 'blue' t 'loosest jammed, "
-        "continued by its Eq. 4 fit'";
+    for (auto s = samples.rbegin(); s != samples.rend(); ++s) {
+      band << (*s)[1] + 2.0 * (std::isfinite((*s)[2]) ? (*s)[2] : 0.0) << ' ' << (*s)[0] << '\n';
+    }
+    auto mean = data_file(f.data("fig6_line.dat"));
+    mean << "# phi_LJ p'\n";
+    for (const auto& s : samples) {
+      mean << s[1] << ' ' << s[0] << '\n';
+    }
+    line_items =
+        "'data/fig6_band.dat' w filledcurves closed fs transparent solid 0.25 noborder "
+        "lc rgb 'blue' t 'loosest jammed line, 95 % band', 'data/fig6_line.dat' w l lw 2 "
+        "lc rgb 'blue' t 'loosest jammed line: " +
+        std::to_string(a.loosest_jammed_line->tests()) + " plateau tests, measured', ";
+  }
+  if (a.eq4_line_at_phi_jm.first.size() >= 2) {
+    auto eq4 = data_file(f.data("fig6_eq4.dat"));
+    eq4 << "# phi p': Eq. 4 at phi_jm\n";
+    for (std::size_t k = 0; k < a.eq4_line_at_phi_jm.first.size(); ++k) {
+      eq4 << a.eq4_line_at_phi_jm.first[k] << ' ' << a.eq4_line_at_phi_jm.second[k] << '\n';
+    }
+    line_items +=
+        "'data/fig6_eq4.dat' w l lw 2 dt 2 lc rgb 'dark-green' t 'Eq. 4 at "
+        "{/Symbol f}_{jm} = " +
+        fixed(a.phi_jm.phi_jm, 4) + "', ";
   }
   auto out = data_file(f.data("fig6.dat"));
-  out << "# phi p kind(0 steady, 1 liquefied, 2 other)\n";
-  for (const auto& s : a.critical_states) {
-    const int kind = s.steady.status == SteadyStateStatus::steady ? 0 : s.liquefied ? 1 : 2;
+  out << "# phi p kind(0 steady and compared, 1 liquefied, 2 other, 3 steady beyond the line)\n";
+  std::vector<bool> beyond(a.critical_states.size(), false);
+  for (std::size_t k = 0; k < a.csl_vs_loosest_jammed.states.size(); ++k) {
+    beyond[a.steady_states[k]] = !a.csl_vs_loosest_jammed.states[k].compared;
+  }
+  for (std::size_t k = 0; k < a.critical_states.size(); ++k) {
+    const auto& s = a.critical_states[k];
+    const int kind = beyond[k]                                      ? 3
+                     : s.steady.status == SteadyStateStatus::steady ? 0
+                     : s.liquefied                                  ? 1
+                                                                    : 2;
     out << s.phi << ' ' << std::max(s.pressure, 1e-9) << ' ' << kind << '\n';
   }
+  const std::string verdict =
+      a.csl_vs_loosest_jammed.compared > 0
+          ? "{/Symbol D}{/Symbol f} = " + fixed(a.csl_vs_loosest_jammed.signed_mean_dphi, 4) +
+                " +- " + fixed(a.csl_vs_loosest_jammed.signed_mean_dphi_error, 4)
+          : std::string("no state compared");
   f.add("fig6", std::string(pressure_axes) +
-                    "set title 'critical states against the loosest jammed line'\n"
+                    "set title 'critical states against the loosest jammed line (" + verdict +
+                    ")'\n"
+                    "set key bottom right\n"
                     "set label 1 'liquefied ends drawn at 1e-6' at graph 0.02, graph 0.04\n"
                     "plot " +
-                    lines +
-                    "'data/fig6.dat' u 1:($3 == 0 ? $2 : 1/0) w p pt 7 ps 1.2 t 'critical "
-                    "states', '' u 1:($3 == 1 ? 1e-6 : 1/0) w p pt 6 ps 1.2 t 'liquefied', '' u "
+                    line_items +
+                    "'data/fig6.dat' u 1:($3 == 0 ? $2 : 1/0) w p pt 7 ps 1.2 lc rgb 'black' "
+                    "t 'critical states'" +
+                    (a.csl_vs_loosest_jammed.outside_line > 0
+                         ? ", '' u 1:($3 == 3 ? $2 : 1/0) w p pt 4 ps 1.4 lc rgb 'red' t "
+                           "'critical states beyond the measured line'"
+                         : "") +
+                    ", '' u 1:($3 == 1 ? 1e-6 : 1/0) w p pt 6 ps 1.2 t 'liquefied', '' u "
                     "1:($3 == 2 ? $2 : 1/0) w p pt 3 t 'not steady'" +
-                    continued + critical_state_line_item(a) + "\n");
+                    critical_state_line_item(a) + "\n");
 }
 
 // Writes the steady critical states in the octahedral plane; returns how many.
@@ -461,8 +510,7 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
        [&] { figure_3b(a, lines, f); });
   const CriticalState* example = shear_example(a);
   draw(example != nullptr, "figure 5: no shear test in the store", [&] { figure_5(*example, f); });
-  draw(!a.critical_states.empty(), "figure 6: no shear test in the store",
-       [&] { figure_6(a, lines, f); });
+  draw(!a.critical_states.empty(), "figure 6: no shear test in the store", [&] { figure_6(a, f); });
   draw(write_octahedral_points(a, f) > 0, "figure 7: no steady critical state in the store",
        [&] { figure_7(a, f); });
   return run_gnuplot(f);

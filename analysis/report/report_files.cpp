@@ -1,5 +1,7 @@
 #include "report/report_files.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -7,6 +9,7 @@
 #include "export/atomic_text_file.hpp"
 #include "protocol/name_table.hpp"
 #include "report/answer_errors.hpp"
+#include "report/answers.hpp"
 #include "report/paper_values.hpp"
 
 namespace jam::analysis {
@@ -43,7 +46,11 @@ json envelope_json(const EnvelopeFit& f) {
 }
 
 json label_json(const JobLabel& l) {
-  return {{"set", l.set}, {"set_index", l.set_index}, {"job", l.job}};
+  return {{"set", l.set},
+          {"set_index", l.set_index},
+          {"job", l.job},
+          {"grains", l.grains},
+          {"store", l.store}};
 }
 
 constexpr core::NameTable<SteadyStateStatus, 4> steady_state_names = {
@@ -74,6 +81,7 @@ json campaign_json(const CampaignAnalysis& a) {
   return {{"name", a.campaign_name},
           {"hash", a.campaign_hash},
           {"store", a.store_path},
+          {"merged_stores", a.merged_store_paths},
           {"jobs", a.jobs},
           {"done", a.done},
           {"failed", a.failed},
@@ -89,6 +97,12 @@ json phi_jm_detail_json(const CampaignAnalysis& a) {
            "phi_j(phi_0), phi_0 <= knee, the knee found by a constant-then-linear least-squares "
            "fit; tests whose compression reaches p' >= 0.01; error by bootstrap over tests"},
           {"standard_error", number(a.phi_jm.standard_error)},
+          {"minimal", number(a.phi_jm.phi_jm_minimal)},
+          {"minimal_standard_error", number(a.phi_jm.minimal_standard_error)},
+          {"minimal_definition",
+           "the paper's 'minimal possible jamming density, no matter how small phi_0': the 10 % "
+           "quantile of the plateau tests' phi_j (linear between order statistics), its error "
+           "by the same bootstrap over tests"},
           {"knee", number(a.phi_jm.knee)},
           {"slope_above_knee", number(a.phi_jm.slope)},
           {"plateau_tests", a.phi_jm.plateau_tests},
@@ -148,16 +162,57 @@ json critical_states_json(const CampaignAnalysis& a) {
   return states;
 }
 
+json coincidence_json(const LineCoincidence& c) {
+  return {{"signed_mean_dphi", number(c.signed_mean_dphi)},
+          {"signed_mean_dphi_error", number(c.signed_mean_dphi_error)},
+          {"degrees_of_freedom", number(c.degrees_of_freedom)},
+          {"p_value", number(c.p_value)},
+          {"confidence", c.confidence},
+          {"coincidence_rejected", c.coincidence_rejected},
+          {"compared", c.compared},
+          {"outside_line", c.outside_line},
+          {"mean_abs_dphi", number(c.mean_abs_dphi)},
+          {"max_abs_dphi", number(c.max_abs_dphi)},
+          {"verdict", c.verdict}};
+}
+
 json csl_vs_loosest_jammed_json(const CampaignAnalysis& a) {
-  return {{"mean_abs_dphi", number(a.csl_vs_loosest_jammed.mean_abs_dphi)},
-          {"max_abs_dphi", number(a.csl_vs_loosest_jammed.max_abs_dphi)},
-          {"compared", a.csl_vs_loosest_jammed.compared},
-          {"skipped_outside_curve", a.csl_vs_loosest_jammed.skipped},
-          {"line_measured_to_p", a.loosest_line_measured_to},
-          {"line",
-           "the loosest test's jammed branch, continued above line_measured_to_p by its Eq. 4 "
-           "fit (C = Z4, Z4 linear in phi from the last quarter of the branch)"},
-          {"loosest_test", a.loosest ? label_json(a.compressions[*a.loosest].label) : json()}};
+  json out = coincidence_json(a.csl_vs_loosest_jammed);
+  const auto& line = a.loosest_jammed_line;
+  out["steady_states"] = a.steady_states.size();
+  out["line"] =
+      "phi_LJ(p') = the mean over the compression tests on the plateau of phi_j(phi_0) (phi_0 <= "
+      "the knee of phi_jm) of phi at p' on each test's measured compression branch (its rows "
+      "from p' >= 1e-5 on, monotone in p', linear between rows), standard error sd/sqrt(n) over "
+      "the tests; defined only where every such test's branch reaches, never extrapolated";
+  out["dphi"] =
+      "phi_state - phi_LJ(p'_state), negative = the state is looser; its error: the line's and "
+      "the state's p' scatter over its steady window through the line's slope; the mean's error "
+      "sqrt(sd^2/n + mean line error^2), t test with Welch-Satterthwaite degrees of freedom";
+  out["line_tests"] = line ? line->tests() : 0;
+  out["line_measured_from_p"] = line ? number(line->measured_from()) : json();
+  out["line_measured_to_p"] = line ? number(line->measured_to()) : json();
+  json states = json::array();
+  for (std::size_t k = 0; k < a.csl_vs_loosest_jammed.states.size(); ++k) {
+    const auto& d = a.csl_vs_loosest_jammed.states[k];
+    const auto& s = a.critical_states[a.steady_states[k]];
+    states.push_back({{"job", label_json(s.label)},
+                      {"phi", s.phi},
+                      {"p", s.pressure},
+                      {"p_error", s.pressure_error},
+                      {"compared", d.compared},
+                      {"line_phi", number(d.line_solid_fraction)},
+                      {"line_phi_error", number(d.line_error)},
+                      {"dphi", number(d.dphi)},
+                      {"dphi_error", number(d.dphi_error)}});
+  }
+  out["states"] = states;
+  json eq4 = coincidence_json(a.csl_vs_eq4_line);
+  eq4["line"] =
+      "Eq. 4 at phi_j = phi_jm, p_0 and gamma_p the plateau tests' means (C = Z4 fits), C their "
+      "mean Z4 at the same phi - phi_j; the mean's error from the states' scatter only";
+  out["eq4_line_at_phi_jm"] = eq4;
+  return out;
 }
 
 json varying_friction_json(const CampaignAnalysis& a) {
@@ -189,24 +244,49 @@ std::string csv_table(const char* header, const Items& items, Row row) {
 std::string jamming_table(const CampaignAnalysis& a) {
   return csv_table(
       "set,set_index,phi_0,strain_rate,phi_j_threshold,final_p,phi_j_z,phi_j_z_error,"
-      "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4\n",
+      "p_0_z,gamma_p_z,z_j_z,phi_j_z4,phi_j_z4_error,p_0_z4,gamma_p_z4,z_j_z4,on_plateau,grains,"
+      "store\n",
       a.compressions, [](std::ostream& row_out, const auto& t) {
         row_out << t.label.set << ',' << t.label.set_index << ',' << t.phi_0 << ',' << t.strain_rate
                 << ',' << (t.phi_j_threshold ? *t.phi_j_threshold : NAN) << ',' << t.final_pressure
                 << ',' << t.fit_z.law.phi_j << ',' << t.fit_z.standard_error.phi_j << ','
                 << t.fit_z.law.p_0 << ',' << t.fit_z.law.gamma_p << ',' << t.fit_z.z_j << ','
                 << t.fit_z4.law.phi_j << ',' << t.fit_z4.standard_error.phi_j << ','
-                << t.fit_z4.law.p_0 << ',' << t.fit_z4.law.gamma_p << ',' << t.fit_z4.z_j;
+                << t.fit_z4.law.p_0 << ',' << t.fit_z4.law.gamma_p << ',' << t.fit_z4.z_j << ','
+                << (t.on_plateau ? "true" : "false") << ',' << t.label.grains << ','
+                << t.label.store;
       });
 }
 
 std::string critical_states_table(const CampaignAnalysis& a) {
-  return csv_table("set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3\n",
-                   a.critical_states, [](std::ostream& row_out, const auto& s) {
-                     row_out << s.label.set << ',' << s.label.set_index << ',' << s.source_set
-                             << ',' << s.b << ',' << status_text(s.steady.status) << ',' << s.phi
-                             << ',' << s.pressure << ',' << s.deviatoric << ',' << s.principal[0]
-                             << ',' << s.principal[1] << ',' << s.principal[2];
+  // Each state's distance from the loosest jammed line, where it was compared.
+  std::vector<const StateDistance*> distance(a.critical_states.size(), nullptr);
+  for (std::size_t k = 0; k < a.csl_vs_loosest_jammed.states.size(); ++k) {
+    distance[a.steady_states[k]] = &a.csl_vs_loosest_jammed.states[k];
+  }
+  std::ostringstream out;
+  out.precision(10);
+  out << "set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3,p_error,line_phi,"
+         "line_phi_error,dphi,dphi_error,shear_rate,grains,store\n";
+  for (std::size_t k = 0; k < a.critical_states.size(); ++k) {
+    const auto& s = a.critical_states[k];
+    const StateDistance none;
+    const StateDistance& d = distance[k] ? *distance[k] : none;
+    out << s.label.set << ',' << s.label.set_index << ',' << s.source_set << ',' << s.b << ','
+        << status_text(s.steady.status) << ',' << s.phi << ',' << s.pressure << ',' << s.deviatoric
+        << ',' << s.principal[0] << ',' << s.principal[1] << ',' << s.principal[2] << ','
+        << s.pressure_error << ',' << d.line_solid_fraction << ',' << d.line_error << ',' << d.dphi
+        << ',' << d.dphi_error << ',' << s.axial_rate << ',' << s.label.grains << ','
+        << s.label.store << '\n';
+  }
+  return out.str();
+}
+
+// The loosest jammed line as sampled: p', phi_LJ, its standard error.
+std::string loosest_jammed_line_table(const CampaignAnalysis& a) {
+  return csv_table("p,phi,phi_error\n", a.loosest_jammed_samples,
+                   [](std::ostream& row_out, const auto& sample) {
+                     row_out << sample[0] << ',' << sample[1] << ',' << sample[2];
                    });
 }
 
@@ -229,22 +309,33 @@ std::string varying_friction_table(const CampaignAnalysis& a) {
 
 // The rows of report.md's table about jamming: φ_j of the paper's two tests, φ_jm, the densest.
 void jamming_rows(const CampaignAnalysis& a, std::ostream& md) {
-  for (const auto& paper_test : paper::reference_compressions) {
-    const CompressionTest* t = reference_test(a, paper_test.phi_0);
+  // The same values and errors as the answers table below.
+  const std::vector<Answer> answers = campaign_answers(a);
+  const auto answer = [&](const std::string& name) -> const Answer& {
+    return *std::find_if(answers.begin(), answers.end(),
+                         [&](const Answer& x) { return x.name == name; });
+  };
+  const std::string names[] = {"phi_j_0.5233", "phi_j_0.5762"};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& paper_test = paper::reference_compressions[k];
+    const Answer& x = answer(names[k]);
     md << "| φ_j at φ_0 = " << paper_test.phi_0 << " (Eq. 4, C = Z⁴) | " << paper_test.phi_j
        << " | ";
-    if (t && std::abs(t->phi_0 - paper_test.phi_0) <= 0.01) {
-      md << with_error(t->fit_z4.law.phi_j, t->fit_z4.standard_error.phi_j)
-         << " (test at φ_0 = " << value(t->phi_0) << "; C = Z: " << value(t->fit_z.law.phi_j)
-         << ")";
+    if (std::isfinite(x.value)) {
+      const CompressionTest* t = reference_test(a, paper_test.phi_0);
+      md << with_error(x.value, x.stat_error) << " (test at φ_0 = " << value(t->phi_0)
+         << "; C = Z: " << value(t->fit_z.law.phi_j) << ")";
     } else {
-      md << "no test within 0.01 of this φ_0";
+      md << x.detail;
     }
     md << " |\n";
   }
-  md << "| φ_jm, minimal jamming density | " << paper::minimal_jamming_density << " | "
-     << with_error(a.phi_jm.phi_jm, a.phi_jm.standard_error) << " (" << a.phi_jm.plateau_tests
-     << " tests on the plateau φ_0 ≤ " << value(a.phi_jm.knee) << ") |\n";
+  md << "| φ_jm, minimal jamming density: the plateau's mean | " << paper::minimal_jamming_density
+     << " | " << with_error(a.phi_jm.phi_jm, a.phi_jm.standard_error) << " ("
+     << a.phi_jm.plateau_tests << " tests on the plateau φ_0 ≤ " << value(a.phi_jm.knee) << ") |\n";
+  md << "| φ_jm, the paper's \"minimal possible\": the plateau's 10 % quantile | "
+     << paper::minimal_jamming_density << " | "
+     << with_error(a.phi_jm.phi_jm_minimal, a.phi_jm.minimal_standard_error) << " |\n";
   md << "| densest jamming density | " << paper::densest_jamming_density << " | "
      << (a.densest ? value(a.compressions[*a.densest].fit_z4.law.phi_j) : std::string("—"))
      << " |\n";
@@ -264,10 +355,15 @@ void critical_state_rows(const CampaignAnalysis& a, std::ostream& md) {
                                                       a.critical_state_line.standard_error.phi_c)
                                          : "no fit (" + a.critical_state_line.reason + ")")
      << " |\n";
-  md << "| critical states against the loosest jammed line: mean, max abs Δφ | ≈ 0 | "
-     << value(a.csl_vs_loosest_jammed.mean_abs_dphi, 3) << ", "
-     << value(a.csl_vs_loosest_jammed.max_abs_dphi, 3) << " (" << a.csl_vs_loosest_jammed.compared
-     << " states) |\n";
+  const LineCoincidence& line = a.csl_vs_loosest_jammed;
+  md << "| critical states against the loosest jammed line: signed mean Δφ (negative = looser) | "
+        "0 (they coincide) | "
+     << with_error(line.signed_mean_dphi, line.signed_mean_dphi_error, 3) << " (" << line.compared
+     << " of " << a.steady_states.size() << " steady states compared, " << line.outside_line
+     << " beyond the measured line; p = " << value(line.p_value, 2) << ") |\n";
+  md << "| the same against Eq. 4 at φ_jm | 0 | "
+     << with_error(a.csl_vs_eq4_line.signed_mean_dphi, a.csl_vs_eq4_line.signed_mean_dphi_error, 3)
+     << " (" << a.csl_vs_eq4_line.compared << " states) |\n";
   md << "| friction angle (Mohr–Coulomb) | about " << paper::friction_angle_deg
      << "° (sin φ = " << paper::sin_friction_angle << ") | "
      << with_error(a.friction_angle.degrees, a.friction_angle.standard_error, 3) << "° |\n";
@@ -300,8 +396,11 @@ std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::st
   std::ostringstream md;
   md.precision(10);
   md << "# " << a.campaign_name << ": jamming, critical state and failure envelope\n\n";
-  md << "Store `" << a.store_path << "` (campaign hash " << a.campaign_hash << "): " << a.done
-     << " of " << a.jobs << " jobs done, " << a.failed << " failed, " << a.pending
+  md << "Store `" << a.store_path << "` (campaign hash " << a.campaign_hash << ")";
+  for (const auto& other : a.merged_store_paths) {
+    md << " with `" << other << "`";
+  }
+  md << ": " << a.done << " of " << a.jobs << " jobs done, " << a.failed << " failed, " << a.pending
      << " not run. Specimens of " << a.smallest_specimen << " to " << a.largest_specimen
      << " grains; loading rates";
   for (const double r : a.loading_rates) {
@@ -311,6 +410,14 @@ std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::st
   md << "| quantity | paper | this campaign |\n|---|---|---|\n";
   jamming_rows(a, md);
   critical_state_rows(a, md);
+  std::string verdict = a.csl_vs_loosest_jammed.verdict.empty()
+                            ? std::string("undecided: no steady critical state")
+                            : a.csl_vs_loosest_jammed.verdict;
+  verdict[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(verdict[0])));
+  md << "**The title claim.** " << verdict
+     << " (the line: " << (a.loosest_jammed_line ? a.loosest_jammed_line->tests() : 0)
+     << " plateau tests"
+     << ").\n\n";
   md << answers_markdown(a);
   list_section("Missing", a.missing, md);
   list_section("Failed jobs", a.failures, md);
@@ -318,8 +425,9 @@ std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::st
   for (const auto& f : figures) {
     md << "![" << f << "](" << f << ")\n\n";
   }
-  md << "Tables: `tables/jamming.csv`, `tables/critical_states.csv`, `tables/specimens.csv`, "
-        "`tables/varying_friction.csv`; every number with its definition in `report.json`.\n";
+  md << "Tables: `tables/jamming.csv`, `tables/critical_states.csv`, "
+        "`tables/loosest_jammed_line.csv`, `tables/specimens.csv`, `tables/varying_friction.csv`; "
+        "every number with its definition in `report.json`.\n";
   return md.str();
 }
 
@@ -370,6 +478,7 @@ void write_report_files(const CampaignAnalysis& a, const std::filesystem::path& 
   write_text(folder / "report.json", report_json(a).dump(2) + "\n");
   write_text(folder / "tables" / "jamming.csv", jamming_table(a));
   write_text(folder / "tables" / "critical_states.csv", critical_states_table(a));
+  write_text(folder / "tables" / "loosest_jammed_line.csv", loosest_jammed_line_table(a));
   write_text(folder / "tables" / "specimens.csv", specimens_table(a));
   write_text(folder / "tables" / "varying_friction.csv", varying_friction_table(a));
   write_text(folder / "report.md", report_markdown(a, figures));

@@ -42,8 +42,8 @@ void only_keys(const nlohmann::json& object, const std::vector<std::string>& all
 
 const std::vector<std::string>& answer_names() {
   static const std::vector<std::string> names = {
-      "phi_jm", "phi_j_0.5233", "phi_j_0.5762",      "friction_angle_deg", "M_b0",
-      "M_b0.5", "M_b1",         "csl_distance_mean", "liquefied_fraction"};
+      "phi_jm", "phi_jm_minimal", "phi_j_0.5233", "phi_j_0.5762",         "friction_angle_deg",
+      "M_b0",   "M_b0.5",         "M_b1",         "csl_signed_mean_dphi", "liquefied_fraction"};
   return names;
 }
 

@@ -1,6 +1,6 @@
 # One test binary per analysis folder, mirroring analysis/. Test names carry the prefix
 # "analysis." so that `ctest -R analysis` selects them.
-foreach(area fit jamming critical envelope export)
+foreach(area fit jamming critical envelope export statistics)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   add_executable(test_analysis_${area} ${sources})
   target_link_libraries(test_analysis_${area} PRIVATE jam::analysis GTest::gtest_main)

@@ -61,14 +61,14 @@ TEST(CompareFigure, ThreeBlocksPerAnswerAndTheFrontByCost) {
   for (const auto& block : data) {
     EXPECT_FALSE(block.empty());  // an empty block would shift every later index
   }
-  // φ_j at 0.5233 is the second answer: its candidates, front and reference.
-  const auto& points = data[3];
+  // φ_j at 0.5233 is the third answer: its candidates, front and reference.
+  const auto& points = data[6];
   ASSERT_EQ(points.size(), 3u);
   EXPECT_EQ(points[0].substr(0, 3), "50 ");
   EXPECT_NE(points[0].find("\"time_step-0.4\""), std::string::npos);
   // The front: 0.8 (25 s, 0.010), 0.4 (50 s, 0.002), the reference (100 s, at the foot);
   // relax_cap (60 s, 0.005) is beaten by 0.4.
-  const auto& front = data[4];
+  const auto& front = data[7];
   ASSERT_EQ(front.size(), 3u);
   EXPECT_EQ(front[0].substr(0, 3), "25 ");
   EXPECT_EQ(front[1].substr(0, 3), "50 ");
@@ -79,7 +79,7 @@ TEST(CompareFigure, ThreeBlocksPerAnswerAndTheFrontByCost) {
   std::ifstream script(folder / "figures" / "compare.gp");
   std::stringstream text;
   text << script.rdbuf();
-  EXPECT_NE(text.str().find("set multiplot layout 4,3"), std::string::npos);
+  EXPECT_NE(text.str().find("set multiplot layout 5,3"), std::string::npos);  // 13 answers
   EXPECT_NE(text.str().find("no value in the reference"), std::string::npos);
   fs::remove_all(folder);
 }

@@ -51,10 +51,12 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   const fs::path folder = fs::temp_directory_path() / "compare_files_test";
   // The compressions recorded densely and taken to p' = 5e-3, so that Eq. 4 has a branch to fit,
   // at 0.2 of the pair's limit: at the default 0.4, compression 0's 194 grains end with Z = 5.1
-  // but an empty 4-core (every grain a rattler, Z4 = 0), so it has no branch.
+  // but an empty 4-core (every grain a rattler, Z4 = 0), so it has no branch. Inserted at the
+  // paper's two φ_0, so that each test stands for one of the paper's.
   const auto measured = [](nlohmann::json& c) {
     c["defaults"]["time_step"]["safety_factor"] = 0.2;
     auto& compression = c["sets"][0];
+    compression["parameters"]["phi_0"] = {{"linear", {0.5233, 0.5762}}};
     compression["recording"]["strain_interval"] = 2e-4;
     compression["stages"][4]["isotropic"]["target_pressure"] = 5e-3;
   };
@@ -77,7 +79,7 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   write_comparison_files(comparison, out, figure);
 
   const auto rows = read_csv(out / "compare.csv");
-  ASSERT_EQ(rows.size(), 24u);  // 2 stores × 12 answers
+  ASSERT_EQ(rows.size(), 26u);  // 2 stores × 13 answers
   double particle_steps = 0.0;
   for (const auto& job : candidate_store.jobs()) {
     if (job.status == campaign::JobStatus::done) {
@@ -88,8 +90,8 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   for (const auto& row : rows) {
     (row.at("store") == reference_path ? reference_rows : candidate_rows)[row.at("answer")] = row;
   }
-  ASSERT_EQ(reference_rows.size(), 12u);
-  ASSERT_EQ(candidate_rows.size(), 12u);
+  ASSERT_EQ(reference_rows.size(), 13u);
+  ASSERT_EQ(candidate_rows.size(), 13u);
   for (const auto& [name, row] : reference_rows) {
     EXPECT_EQ(row.at("campaign"), "tiny");
     if (!row.at("value").empty()) {
@@ -114,7 +116,7 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
           << name;
     }
   }
-  // φ_j at 0.5233: the test at φ_0 = 0.50 in both, its Eq. 4 fit.
+  // φ_j at 0.5233: the test at φ_0 = 0.5233 in both, its Eq. 4 fit.
   const CompressionTest* reference_test_0 = reference_test(stores[0].analysis, 0.5233);
   const CompressionTest* candidate_test_0 = reference_test(stores[1].analysis, 0.5233);
   ASSERT_TRUE(reference_test_0 && candidate_test_0);
@@ -138,15 +140,11 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
     converged += t.fit_z4.converged;
   }
   EXPECT_EQ(reference_rows["paired_phi_j"].at("pairs"), std::to_string(converged));
-  // φ_j at 0.5762: the candidate, without compression 1, reads it from another test than the
-  // reference: no error, and a note says so.
-  if (reference_test(stores[0].analysis, 0.5762) != reference_test_0) {
-    EXPECT_EQ(candidate_rows["phi_j_0.5762"].at("error"), "");
-    EXPECT_EQ(candidate_rows["phi_j_0.5762"].at("pareto"), "false");
-    EXPECT_TRUE(std::any_of(comparison.notes.begin(), comparison.notes.end(), [](auto& note) {
-      return note.find("phi_j_0.5762 is read from compression 0") != std::string::npos;
-    }));
-  }
+  // φ_j at 0.5762: the candidate, without compression 1, has no test within 0.01 of that φ_0:
+  // no value, so no error.
+  EXPECT_EQ(candidate_rows["phi_j_0.5762"].at("value"), "");
+  EXPECT_EQ(candidate_rows["phi_j_0.5762"].at("error"), "");
+  EXPECT_EQ(candidate_rows["phi_j_0.5762"].at("pareto"), "false");
   EXPECT_EQ(number(candidate_rows["liquefied_fraction"].at("reference_value")),
             number(reference_rows["liquefied_fraction"].at("value")));
 

@@ -92,7 +92,8 @@ TEST(StoreComparison, NotesASeedThatDiffers) {
 
 TEST(StoreComparison, ATestReadFromAnotherJobHasNoError) {
   AnalysedStore moved = store("laptop-x-1", 0.5790, 0.5905, 50.0);
-  moved.analysis.compressions.pop_back();  // φ_j at 0.5762 then comes from compression 0
+  // φ_j at 0.5762 then comes from compression 2 (φ_0 = 0.575), not compression 1.
+  moved.analysis.compressions.back() = compression("compression", 2, 0.5905, true, 0.575);
   AnalysedStore none = store("laptop-x-2", 0.5790, 0.5905, 50.0);
   none.analysis.compressions.clear();
   const Comparison c =
@@ -103,7 +104,7 @@ TEST(StoreComparison, ATestReadFromAnotherJobHasNoError) {
   EXPECT_TRUE(std::isnan(answer(c.stores[2], "phi_j_0.5233").error));
   // One note for the test read from another job; none for the store without tests.
   ASSERT_EQ(c.notes.size(), 2u);
-  EXPECT_NE(c.notes[1].find("laptop-x-1.h5: phi_j_0.5762 is read from compression 0, the "
+  EXPECT_NE(c.notes[1].find("laptop-x-1.h5: phi_j_0.5762 is read from compression 2, the "
                             "reference's from compression 1"),
             std::string::npos);
 }

@@ -23,7 +23,7 @@ TEST(AnswerErrors, BothErrorsBasisAndSourceInJsonAndMarkdown) {
   a.systematic_errors.answers["phi_jm"] = {-0.003, 0.002, "compression at 10/s instead of 1/s"};
   const nlohmann::json j = answers_json(a);
   EXPECT_EQ(j["systematic_errors_source"], "docs/studies/accuracy-cost.md");
-  ASSERT_EQ(j["list"].size(), 9u);
+  ASSERT_EQ(j["list"].size(), 10u);
   const nlohmann::json& first = j["list"][0];
   EXPECT_EQ(first["answer"], "phi_jm");
   EXPECT_EQ(first["value"], 0.5746);
@@ -31,7 +31,7 @@ TEST(AnswerErrors, BothErrorsBasisAndSourceInJsonAndMarkdown) {
   EXPECT_EQ(first["systematic_error"], -0.003);
   EXPECT_EQ(first["systematic_uncertainty"], 0.002);
   EXPECT_EQ(first["systematic_basis"], "compression at 10/s instead of 1/s");
-  EXPECT_TRUE(j["list"][3]["systematic_error"].is_null());  // the friction angle: none stated
+  EXPECT_TRUE(j["list"][4]["systematic_error"].is_null());  // the friction angle: none stated
   const std::string md = answers_markdown(a);
   EXPECT_NE(
       md.find(

@@ -34,8 +34,12 @@ CampaignAnalysis synthetic() {
   a.mohr_coulomb.converged = true;
   a.mohr_coulomb.points = 3;
   a.friction_angle = friction_angle(a.mohr_coulomb);
-  a.csl_vs_loosest_jammed.mean_abs_dphi = 0.003;
+  a.phi_jm.phi_jm_minimal = 0.571;
+  a.phi_jm.minimal_standard_error = 0.002;
+  a.csl_vs_loosest_jammed.signed_mean_dphi = -0.003;
+  a.csl_vs_loosest_jammed.signed_mean_dphi_error = 0.001;
   a.csl_vs_loosest_jammed.compared = 3;
+  a.csl_vs_loosest_jammed.outside_line = 1;
   a.critical_states = {shear_end("shear", 0, 1e-3, 6e-4), shear_end("shear", 1, 2e-3, 1e-3),
                        shear_end("shear", 2, 1e-3, 6e-4, SteadyStateStatus::drifting),
                        shear_end("shear", 3, 1e-8, 0.0, SteadyStateStatus::liquefied)};
@@ -44,12 +48,14 @@ CampaignAnalysis synthetic() {
 
 TEST(Answers, FromASyntheticCampaign) {
   const std::vector<Answer> list = campaign_answers(synthetic());
-  ASSERT_EQ(list.size(), 9u);
+  ASSERT_EQ(list.size(), 10u);
   EXPECT_EQ(list.front().name, "phi_jm");
   EXPECT_EQ(list.back().name, "liquefied_fraction");
   auto answers = by_name(list);
   EXPECT_EQ(answers["phi_jm"].value, 0.575);
   EXPECT_EQ(answers["phi_jm"].stat_error, 0.001);
+  EXPECT_EQ(answers["phi_jm_minimal"].value, 0.571);
+  EXPECT_EQ(answers["phi_jm_minimal"].stat_error, 0.002);
   // The nearest long-branch test: φ_0 = 0.52, not the short one at exactly 0.5233.
   EXPECT_EQ(answers["phi_j_0.5233"].value, 0.5770);
   EXPECT_EQ(answers["phi_j_0.5233"].stat_error, 4e-4);
@@ -66,10 +72,22 @@ TEST(Answers, FromASyntheticCampaign) {
   EXPECT_NEAR(answers["M_b0.5"].stat_error, std::sqrt(3.0) * 0.01, 1e-8);
   EXPECT_NEAR(answers["M_b1"].value, 6 * s / (3 + s), 1e-12);
   EXPECT_NEAR(answers["M_b1"].stat_error, 18 / ((3 + s) * (3 + s)) * 0.01, 1e-8);
-  EXPECT_EQ(answers["csl_distance_mean"].value, 0.003);
-  EXPECT_TRUE(std::isnan(answers["csl_distance_mean"].stat_error));
+  EXPECT_EQ(answers["csl_signed_mean_dphi"].value, -0.003);
+  EXPECT_EQ(answers["csl_signed_mean_dphi"].stat_error, 0.001);
+  EXPECT_EQ(answers["csl_signed_mean_dphi"].detail, "3 critical states, 1 beyond the line");
   EXPECT_EQ(answers["liquefied_fraction"].value, 0.25);
   EXPECT_EQ(answers["liquefied_fraction"].detail, "1 of 4 shear tests");
+}
+
+TEST(Answers, NoTestNearThePapersInsertionDensityGivesNoValueAndSaysSo) {
+  CampaignAnalysis a;
+  a.compressions = {compression("compression", 0, 0.5770, true, 0.50),
+                    compression("compression", 1, 0.5900, true, 0.60)};
+  auto answers = by_name(campaign_answers(a));
+  EXPECT_TRUE(std::isnan(answers["phi_j_0.5233"].value));
+  EXPECT_EQ(answers["phi_j_0.5233"].detail,
+            "no test within 0.01 of this phi_0 (the nearest: 0.5000)");
+  EXPECT_TRUE(std::isnan(answers["phi_j_0.5762"].value));
 }
 
 TEST(Answers, OneTestsJammingDensityIsUncertainByTheScatterOfSingleTests) {

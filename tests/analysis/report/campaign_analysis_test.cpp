@@ -45,8 +45,15 @@ TEST(CampaignAnalysis, ReportHasEveryContractKey) {
     EXPECT_TRUE(r["critical_states"][0].contains(key)) << key;
   }
   EXPECT_EQ(r["critical_states"][0]["principal_stresses"].size(), 3u);
-  EXPECT_TRUE(r["csl_vs_loosest_jammed"].contains("mean_abs_dphi"));
-  EXPECT_TRUE(r["csl_vs_loosest_jammed"].contains("max_abs_dphi"));
+  for (const char* key : {"signed_mean_dphi", "signed_mean_dphi_error", "p_value", "compared",
+                          "outside_line", "verdict", "line", "mean_abs_dphi", "max_abs_dphi"}) {
+    EXPECT_TRUE(r["csl_vs_loosest_jammed"].contains(key)) << key;
+  }
+  // Every steady state is either compared or counted beyond the line.
+  EXPECT_EQ(r["csl_vs_loosest_jammed"]["compared"].get<std::size_t>() +
+                r["csl_vs_loosest_jammed"]["outside_line"].get<std::size_t>(),
+            r["csl_vs_loosest_jammed"]["steady_states"].get<std::size_t>());
+  EXPECT_TRUE(r["phi_jm_detail"].contains("minimal"));
   EXPECT_TRUE(r["lade_duncan"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["matsuoka_nakai"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["critical_state_line"].contains("form"));
@@ -58,6 +65,40 @@ TEST(CampaignAnalysis, ReportHasEveryContractKey) {
   EXPECT_TRUE(fs::exists(folder / "out" / "report.md"));
   EXPECT_TRUE(fs::exists(folder / "out" / "tables" / "jamming.csv"));
   EXPECT_TRUE(fs::exists(folder / "out" / "figures" / "fig1.gp"));
+  fs::remove_all(folder);
+}
+
+TEST(CampaignAnalysis, StoresOfOneStudyAreAnalysedTogether) {
+  // The shear test in one store, the compression tests in another (sets renamed, so that the
+  // second store's jobs are its own): together, the jobs of both.
+  const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_merged";
+  const campaign::StoreReader whole(make_tiny_store(folder / "whole"));
+  const campaign::StoreReader renamed(
+      make_tiny_store(folder / "renamed", {}, [](nlohmann::json& c) {
+        c["name"] = "tiny-renamed";
+        for (auto& set : c["sets"]) {
+          set["name"] = set["name"].get<std::string>() + "_b";
+          if (set.contains("from")) {
+            set["from"]["set"] = set["from"]["set"].get<std::string>() + "_b";
+          }
+        }
+      }));
+  const CampaignAnalysis alone = analyse_campaign(whole);
+  const CampaignAnalysis both = analyse_campaign(whole, {&renamed});
+  EXPECT_EQ(both.done, 2 * alone.done);
+  EXPECT_EQ(both.compressions.size(), 2 * alone.compressions.size());
+  EXPECT_EQ(both.critical_states.size(), 2 * alone.critical_states.size());
+  ASSERT_EQ(both.merged_store_paths.size(), 1u);
+  EXPECT_EQ(both.merged_store_paths[0], renamed.path());
+  EXPECT_EQ(both.campaign_name, alone.campaign_name);
+  // The same sets twice cannot be told apart in the tables: refused, naming the set.
+  try {
+    analyse_campaign(whole, {&whole});
+    ADD_FAILURE() << "a store analysed with itself was accepted";
+  } catch (const campaign::StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("is also a set of another store"), std::string::npos)
+        << e.what();
+  }
   fs::remove_all(folder);
 }
 

@@ -12,7 +12,7 @@ inline CompressionTest compression(const std::string& set, std::size_t index, do
                                    bool converged = true, double phi_0 = 0.55,
                                    double final_pressure = 0.02, double error = 1e-4) {
   CompressionTest t;
-  t.label = {set, index, 0};
+  t.label = {set, index, 0, 0, ""};
   t.phi_0 = phi_0;
   t.final_pressure = final_pressure;
   t.fit_z4.law.phi_j = phi_j;
@@ -26,7 +26,7 @@ inline CriticalState shear_end(const std::string& set, std::size_t index, double
                                double deviatoric,
                                SteadyStateStatus status = SteadyStateStatus::steady) {
   CriticalState s;
-  s.label = {set, index, 0};
+  s.label = {set, index, 0, 0, ""};
   s.pressure = pressure;
   s.deviatoric = deviatoric;
   s.steady.status = status;
