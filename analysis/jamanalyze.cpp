@@ -28,12 +28,16 @@
 
 namespace {
 
-// Writes each SET/INDEX/SPECIMEN of exports as OUT/specimens/SET.INDEX.SPECIMEN.vtu, .box.vtu,
-// .h5md, .dump and .data, and OUT/specimens/specimens.pvd collecting every .vtu when there are
-// several.
-void export_specimens(const jam::campaign::StoreReader& store,
-                      const std::vector<std::string>& exports, const std::string& out) {
-  std::vector<jam::analysis::CollectionEntry> collection;
+// The saved specimens an --export list names, each read from the store: refused, naming the
+// argument, before anything is written.
+struct ExportedSpecimen {
+  std::string target, stem;
+  jam::core::State state;
+};
+
+std::vector<ExportedSpecimen> read_exports(const jam::campaign::StoreReader& store,
+                                           const std::vector<std::string>& exports) {
+  std::vector<ExportedSpecimen> specimens;
   for (const auto& target : exports) {
     const auto first = target.find('/'), second = target.rfind('/');
     const jam::campaign::StoredJob* job = nullptr;
@@ -50,8 +54,17 @@ void export_specimens(const jam::campaign::StoreReader& store,
                                   ": expected SET/INDEX/SPECIMEN naming a job of the store");
     }
     const std::string name = target.substr(second + 1);
-    const jam::core::State state = store.specimen(*job, name);
-    const std::string stem = job->set + "." + std::to_string(job->set_index) + "." + name;
+    specimens.push_back({target, job->set + "." + std::to_string(job->set_index) + "." + name,
+                         store.specimen(*job, name)});
+  }
+  return specimens;
+}
+
+// Writes each exported specimen as OUT/specimens/SET.INDEX.SPECIMEN.vtu, .box.vtu, .h5md, .dump
+// and .data, and OUT/specimens/specimens.pvd collecting every .vtu when there are several.
+void export_specimens(const std::vector<ExportedSpecimen>& exports, const std::string& out) {
+  std::vector<jam::analysis::CollectionEntry> collection;
+  for (const auto& [target, stem, state] : exports) {
     const std::filesystem::path base = std::filesystem::path(out) / "specimens" / stem;
     std::filesystem::create_directories(base.parent_path());
     jam::analysis::write_vtu(base.string() + ".vtu", state);
@@ -72,14 +85,19 @@ void export_specimens(const jam::campaign::StoreReader& store,
   }
 }
 
-// Creates the output folder, removes what an earlier jamanalyze wrote there (its manifest) and
-// returns the time from which the files written count as this analysis's.
+// Creates the output folder (or refuses it), removes what an earlier jamanalyze wrote there and
+// is still as written (its manifest) and returns the time from which the files written count as
+// this analysis's.
 std::filesystem::file_time_type start_output(const std::string& out) {
   jam::analysis::prepare_output_folder(out);
-  const auto removed = jam::analysis::remove_earlier_output(out);
-  if (!removed.empty()) {
-    std::cout << "jamanalyze: removed " << removed.size() << " files an earlier analysis wrote in "
-              << out << " (listed in its " << jam::analysis::manifest_name << ")\n";
+  const auto earlier = jam::analysis::remove_earlier_output(out);
+  if (!earlier.removed.empty()) {
+    std::cout << "jamanalyze: removed " << earlier.removed.size()
+              << " files an earlier analysis wrote in " << out << " (listed in its "
+              << jam::analysis::manifest_name << ")\n";
+  }
+  for (const auto& left : earlier.left) {
+    std::cout << "jamanalyze: left " << out << "/" << left << "\n";
   }
   return jam::analysis::open_output_manifest(out);
 }
@@ -94,9 +112,10 @@ void report(const std::string& store_path, const std::vector<std::string>& merge
     readers.push_back(std::make_unique<jam::campaign::StoreReader>(path));
     others.push_back(readers.back().get());
   }
+  const auto specimens = read_exports(store, exports);
   const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store, others);
   const auto since = start_output(out);
-  export_specimens(store, exports, out);
+  export_specimens(specimens, out);
   std::vector<std::string> notes;
   const auto figures = jam::analysis::write_figures(analysis, out, notes);
   jam::analysis::write_report_files(analysis, out, figures);
@@ -180,9 +199,11 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
 
 // What each exit status means (--help shows it).
 constexpr const char* exit_statuses =
-    "0 written; 2 bad input or a failed analysis (a store that does not open: "
-    "nothing written) or a command-line error.\nBefore writing, the files an earlier "
-    "jamanalyze wrote into --out (its jamanalyze-manifest.txt) are removed; nothing else is.";
+    "0 written; 2 bad input or a failed analysis (a store that does not open, an --export "
+    "that names no saved specimen, an --out that holds a campaign's files: nothing written or "
+    "removed) or a command-line error.\nBefore writing, the files an earlier jamanalyze wrote "
+    "into --out that are still as it wrote them (its jamanalyze-manifest.txt lists their sizes "
+    "and checksums) are removed; nothing else is.";
 
 int main(int argc, char** argv) {
   CLI::App app{

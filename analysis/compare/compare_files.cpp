@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "export/atomic_text_file.hpp"
+#include "report/output_manifest.hpp"
 
 namespace jam::analysis {
 
@@ -197,17 +198,6 @@ std::string comparison_csv(const Comparison& comparison) {
     }
   }
   return csv.str();
-}
-
-void prepare_output_folder(const std::filesystem::path& folder) {
-  if (std::filesystem::exists(folder) && !std::filesystem::is_directory(folder)) {
-    throw std::runtime_error(folder.string() + ": --out names a file, not a folder");
-  }
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) {
-    throw std::runtime_error(folder.string() + ": cannot create the folder: " + error.message());
-  }
 }
 
 void write_comparison_files(const Comparison& comparison, const std::filesystem::path& folder,

@@ -21,11 +21,8 @@ nlohmann::json comparison_json(const Comparison& comparison);
 /// (a header line first; an empty field is no value, or an unknown significance).
 std::string comparison_csv(const Comparison& comparison);
 
-/// Creates folder when it is missing. Throws std::runtime_error naming it when it exists and is
-/// not a folder, or cannot be created.
-void prepare_output_folder(const std::filesystem::path& folder);
-
-/// Writes compare.csv, compare.json and compare.md into folder (prepare_output_folder first),
+/// Writes compare.csv, compare.json and compare.md into folder (prepare_output_folder of
+/// report/output_manifest.hpp first),
 /// each atomically; figure is the PNG's path relative to folder, when one was made. Throws
 /// std::runtime_error naming a file that cannot be written.
 void write_comparison_files(const Comparison& comparison, const std::filesystem::path& folder,

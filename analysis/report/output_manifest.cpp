@@ -1,8 +1,14 @@
 #include "report/output_manifest.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cinttypes>
+#include <cstdio>
 #include <fstream>
+#include <optional>
 #include <ostream>
+#include <sstream>
+#include <stdexcept>
 
 #include "export/atomic_text_file.hpp"
 
@@ -10,46 +16,157 @@ namespace jam::analysis {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> remove_earlier_output(const fs::path& folder) {
-  std::vector<std::string> removed;
+namespace {
+
+constexpr std::array<const char*, 5> output_files = {"report.json", "report.md", "compare.csv",
+                                                     "compare.json", "compare.md"};
+constexpr std::array<const char*, 3> output_folders = {"tables", "figures", "specimens"};
+
+// FNV-1a 64 of a file's bytes; nullopt when it cannot be read.
+std::optional<std::uint64_t> checksum(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    return std::nullopt;
+  }
+  std::uint64_t hash = 14695981039346656037ull;
+  std::array<char, 65536> buffer;
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    for (std::streamsize k = 0; k < in.gcount(); ++k) {
+      hash = (hash ^ static_cast<unsigned char>(buffer[static_cast<std::size_t>(k)])) *
+             1099511628211ull;
+    }
+  }
+  return hash;
+}
+
+std::string hex(std::uint64_t x) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016" PRIx64, x);
+  return text;
+}
+
+// Whether every component of folder/relative below folder is reached without a symbolic link.
+bool reached_without_links(const fs::path& folder, const fs::path& relative) {
+  fs::path at = folder;
+  for (const auto& part : relative) {
+    at /= part;
+    std::error_code error;
+    if (fs::is_symlink(fs::symlink_status(at, error))) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Whether the file starts with the HDF5 signature.
+bool is_hdf5(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char signature[8] = {};
+  return in.read(signature, 8) && std::string(signature, 8) == "\x89HDF\r\n\x1a\n";
+}
+
+void write_manifest(const fs::path& folder, const std::vector<std::string>& lines) {
+  write_text_file_atomically((folder / manifest_name).string(), [&](std::ostream& out) {
+    out << "# the files jamanalyze wrote into this folder (size in bytes, FNV-1a 64 checksum, "
+           "path); the next jamanalyze --out here removes those still as written\n";
+    for (const auto& line : lines) {
+      out << line << '\n';
+    }
+  });
+}
+
+}  // namespace
+
+bool is_output_location(const fs::path& relative) {
+  if (relative.empty() || relative.is_absolute() ||
+      std::find(relative.begin(), relative.end(), "..") != relative.end()) {
+    return false;
+  }
+  const std::string first = relative.begin()->string();
+  if (std::next(relative.begin()) == relative.end()) {
+    return std::find(output_files.begin(), output_files.end(), first) != output_files.end();
+  }
+  return std::find(output_folders.begin(), output_folders.end(), first) != output_folders.end();
+}
+
+void prepare_output_folder(const fs::path& folder) {
+  std::error_code error;
+  const fs::path absolute = fs::weakly_canonical(fs::absolute(folder), error);
+  if (!error && absolute == absolute.root_path()) {
+    throw std::runtime_error(folder.string() +
+                             ": --out names the root folder; analyse into a folder of its own");
+  }
+  if (fs::exists(folder) && !fs::is_directory(folder)) {
+    throw std::runtime_error(folder.string() + ": --out names a file, not a folder");
+  }
+  if (fs::is_directory(folder)) {
+    for (const auto& entry : fs::directory_iterator(folder, error)) {
+      const std::string name = entry.path().filename().string();
+      const bool campaign_file = (name.ends_with(".jobs") && entry.is_directory()) ||
+                                 name.ends_with(".lock") ||
+                                 (entry.is_regular_file() && is_hdf5(entry.path()));
+      if (campaign_file) {
+        throw std::runtime_error(
+            folder.string() + ": --out holds a campaign's files (" + name +
+            "); jamanalyze writes only into a folder of its own, so that it can never remove "
+            "them");
+      }
+    }
+  }
+  fs::create_directories(folder, error);
+  if (error) {
+    throw std::runtime_error(folder.string() + ": cannot create the folder: " + error.message());
+  }
+}
+
+EarlierOutput remove_earlier_output(const fs::path& folder) {
+  EarlierOutput out;
   std::ifstream in(folder / manifest_name);
   if (!in) {
-    return removed;
+    return out;
   }
   for (std::string line; std::getline(in, line);) {
-    const fs::path entry(line);
-    if (line.empty() || line[0] == '#' || entry.is_absolute() ||
-        std::find(entry.begin(), entry.end(), "..") != entry.end()) {
+    if (line.empty() || line[0] == '#') {
       continue;
     }
+    // "SIZE CHECKSUM PATH", or an older manifest's bare path.
+    std::istringstream fields(line);
+    std::uintmax_t size = 0;
+    std::string sum, name = line;
+    const bool verified = static_cast<bool>(fields >> size >> sum) && sum.size() == 16 &&
+                          static_cast<bool>(fields.get() == ' ');
+    if (verified) {
+      std::getline(fields, name);
+    }
+    const fs::path entry(name);
     const fs::path file = folder / entry;
     std::error_code error;
-    if (!fs::is_regular_file(fs::symlink_status(file, error)) || !fs::remove(file, error)) {
+    if (!is_output_location(entry) || !reached_without_links(folder, entry)) {
+      out.left.push_back(name + " (not a place jamanalyze writes to)");
       continue;
     }
-    removed.push_back(line);
+    if (!fs::is_regular_file(fs::symlink_status(file, error))) {
+      continue;  // gone already
+    }
+    if (verified) {
+      const auto now = checksum(file);
+      if (fs::file_size(file, error) != size || !now || hex(*now) != sum) {
+        out.left.push_back(name + " (changed since jamanalyze wrote it)");
+        continue;
+      }
+    }
+    if (!fs::remove(file, error)) {
+      continue;
+    }
+    out.removed.push_back(name);
     for (fs::path parent = file.parent_path(); parent != folder && fs::is_empty(parent, error);
          parent = parent.parent_path()) {
       fs::remove(parent, error);
     }
   }
   fs::remove(folder / manifest_name);
-  return removed;
+  return out;
 }
-
-namespace {
-
-void write_manifest(const fs::path& folder, const std::vector<std::string>& written) {
-  write_text_file_atomically((folder / manifest_name).string(), [&](std::ostream& out) {
-    out << "# the files jamanalyze wrote into this folder; the next jamanalyze --out here "
-           "removes them first\n";
-    for (const auto& file : written) {
-      out << file << '\n';
-    }
-  });
-}
-
-}  // namespace
 
 fs::file_time_type open_output_manifest(const fs::path& folder) {
   write_manifest(folder, {});
@@ -57,15 +174,39 @@ fs::file_time_type open_output_manifest(const fs::path& folder) {
 }
 
 void write_output_manifest(const fs::path& folder, fs::file_time_type since) {
-  std::vector<std::string> written;
-  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    if (entry.is_regular_file() && entry.last_write_time() >= since &&
-        entry.path().filename() != manifest_name) {
-      written.push_back(entry.path().lexically_relative(folder).string());
+  std::vector<fs::path> candidates;
+  for (const char* name : output_files) {
+    candidates.push_back(folder / name);
+  }
+  for (const char* name : output_folders) {
+    const fs::path sub = folder / name;
+    std::error_code error;
+    if (!fs::is_directory(fs::symlink_status(sub, error))) {
+      continue;  // absent, or a link: never walked
+    }
+    for (const auto& entry : fs::recursive_directory_iterator(sub, error)) {
+      candidates.push_back(entry.path());
     }
   }
-  std::sort(written.begin(), written.end());
-  write_manifest(folder, written);
+  std::vector<std::string> lines;
+  for (const auto& path : candidates) {
+    std::error_code error;
+    if (!fs::is_regular_file(fs::symlink_status(path, error)) ||
+        fs::last_write_time(path, error) < since) {
+      continue;
+    }
+    const fs::path relative = path.lexically_relative(folder);
+    const auto sum = checksum(path);
+    if (!sum || !reached_without_links(folder, relative)) {
+      continue;
+    }
+    lines.push_back(std::to_string(fs::file_size(path, error)) + " " + hex(*sum) + " " +
+                    relative.string());
+  }
+  std::sort(lines.begin(), lines.end(), [](const std::string& x, const std::string& y) {
+    return x.substr(x.find(' ', x.find(' ') + 1)) < y.substr(y.find(' ', y.find(' ') + 1));
+  });
+  write_manifest(folder, lines);
 }
 
 }  // namespace jam::analysis

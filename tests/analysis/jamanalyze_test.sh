@@ -27,8 +27,8 @@ if command -v gnuplot > /dev/null; then
   grep -q '<svg' out/figures/fig1.svg || fail "fig1.svg is not an SVG"
 fi
 [ -f out/jamanalyze-manifest.txt ] || fail "no manifest"
-grep -qx 'specimens/dense.1.dense.h5md' out/jamanalyze-manifest.txt || fail "the manifest misses an export"
-grep -qx 'report.json' out/jamanalyze-manifest.txt || fail "the manifest misses report.json"
+grep -qE '^[0-9]+ [0-9a-f]{16} specimens/dense.1.dense.h5md$' out/jamanalyze-manifest.txt || fail "the manifest misses an export: $(cat out/jamanalyze-manifest.txt)"
+grep -qE '^[0-9]+ [0-9a-f]{16} report.json$' out/jamanalyze-manifest.txt || fail "the manifest misses report.json"
 
 # A user's files in the folder, and a stale file of an earlier analysis named in the manifest.
 echo mine > out/notes.txt
@@ -48,6 +48,20 @@ grep -q "removed [0-9]* files an earlier analysis wrote" second.log || fail "no 
 [ "$(cat outside.txt)" = outside ] || fail "a file outside --out was removed"
 grep -q 'notes.txt' out/jamanalyze-manifest.txt && fail "the manifest lists a user's file"
 
+# Every argument is checked before anything is removed: a typo in --export removes nothing.
+files_before=$(find out -type f | wc -l)
+"$jamanalyze" tiny.h5 --out out --export dense/9/dense > typo.log 2>&1
+[ $? -eq 2 ] || fail "a bad --export did not exit 2: $(cat typo.log)"
+[ "$(find out -type f | wc -l)" = "$files_before" ] || fail "a bad --export removed or wrote files"
+# A folder holding a campaign's store is refused, and the store is left as it is.
+sum_before=$(md5sum tiny.h5)
+"$jamanalyze" tiny.h5 --out . > here.log 2>&1
+[ $? -eq 2 ] || fail "--out at the store's folder did not exit 2: $(cat here.log)"
+grep -q "holds a campaign's files" here.log || fail "--out at the store's folder: $(cat here.log)"
+[ "$(md5sum tiny.h5)" = "$sum_before" ] || fail "the store changed"
+"$jamanalyze" tiny.h5 --out / > root.log 2>&1
+[ $? -eq 2 ] || fail "--out / did not exit 2: $(cat root.log)"
+
 # Every binary says its version, git revision and libraries.
 for binary in "$jamcampaign" "$jamanalyze" "$(dirname "$jamcampaign")/jamjob" "$(dirname "$jamcampaign")/jambench"; do
   "$binary" --version > version.log 2>&1 || fail "$(basename "$binary") --version: status $?"
@@ -57,4 +71,4 @@ for binary in "$jamcampaign" "$jamanalyze" "$(dirname "$jamcampaign")/jamjob" "$
   grep -q "Exit status: 0" help.log || fail "$(basename "$binary") --help shows no exit status"
 done
 "$jamcampaign" --help | grep -q "checkpoint-seconds FLOAT:POSITIVE=600" || fail "jamcampaign --help shows no default for --checkpoint-seconds: $("$jamcampaign" --help | grep checkpoint-seconds)"
-echo "ok: exports, figures in three formats, earlier output removed and nothing else, --version and --help"
+echo "ok: exports, figures in three formats, earlier output removed and nothing else, bad arguments and a store's folder refused before anything is touched, --version and --help"

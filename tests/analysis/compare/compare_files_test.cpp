@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "compare/compare_figure.hpp"
+#include "report/output_manifest.hpp"
 #include "tiny_store.hpp"
 
 namespace jam::analysis {
@@ -159,18 +160,6 @@ TEST(CompareFiles, TwoTinyStoresEndToEnd) {
   EXPECT_TRUE(fs::exists(out / "figures" / "compare.gp"));
   EXPECT_TRUE(fs::exists(out / "figures" / "compare.dat"));
   fs::remove_all(folder);
-}
-
-TEST(CompareFiles, RefusesAnOutputThatIsAFile) {
-  const fs::path file = fs::temp_directory_path() / "compare_files_test_not_a_folder";
-  std::ofstream(file) << "a file\n";
-  try {
-    prepare_output_folder(file);
-    ADD_FAILURE() << "a file was taken for the output folder";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos);
-  }
-  fs::remove(file);
 }
 
 }  // namespace
