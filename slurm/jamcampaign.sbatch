@@ -28,6 +28,20 @@ if [[ -z ${SLURM_JOB_ID:-} ]]; then
   exit 2
 fi
 
+# JAMCAMPAIGN_ENV names a file of shell lines to set the environment up first (module load ...,
+# a virtual environment): sourced here, so that the binary, mpirun or srun find their libraries.
+if [[ -n ${JAMCAMPAIGN_ENV:-} ]]; then
+  if [[ ! -r $JAMCAMPAIGN_ENV ]]; then
+    log "JAMCAMPAIGN_ENV=$JAMCAMPAIGN_ENV: no such readable file"
+    exit 2
+  fi
+  set +u  # module scripts read unset variables
+  # shellcheck source=/dev/null
+  source "$JAMCAMPAIGN_ENV"
+  set -u
+  log "sourced JAMCAMPAIGN_ENV=$JAMCAMPAIGN_ENV"
+fi
+
 # This file runs as a copy in slurmd's spool folder. The path that was submitted is the job's
 # Command (the script followed by its arguments; a relative path is from the submit folder): it
 # locates the repository's binary and is what gets resubmitted.
@@ -64,6 +78,9 @@ fi
 resubmits=${JAMCAMPAIGN_RESUBMIT:-0}
 max_resubmits=${JAMCAMPAIGN_MAX_RESUBMITS:-20}
 log "campaign $campaign, store ${store:-(default)}, resubmission $resubmits of at most $max_resubmits"
+if [[ ${SLURM_RESTART_COUNT:-0} -gt 0 ]]; then
+  log "restart ${SLURM_RESTART_COUNT} of this job (requeued by Slurm): the campaign resumes"
+fi
 log "ranks: $SLURM_NTASKS on $SLURM_JOB_NODELIST; launching ${launch[*]}"
 
 # A trap runs only between commands, so the step runs in the background and the shell waits on it.
@@ -93,18 +110,25 @@ case $status in
   1) log "campaign complete, but some jobs failed (see the store)" ;;
   2) log "bad input: nothing was run" ;;
   3) log "interrupted: every running job is checkpointed" ;;
-  *) log "jamcampaign ended with status $status" ;;
+  *) log "jamcampaign ended with status $status (not started, or stopped by an error or a signal)" ;;
 esac
-if [[ $status -ne 3 ]]; then
+# Only a finished campaign (0, 1) or bad input (2) ends the chain: anything else (3 interrupted,
+# 4 a run that could not start or go on, a rank killed) resumes in a new job, up to
+# max_resubmits times.
+if [[ $status -le 2 ]]; then
   exit "$status"
 fi
+# A TERM is a scancel or a preemption. Neither resubmits: a cancel ends the chain, and a job that
+# Slurm requeues (a preemption of a requeueable job: --requeue, or Slurm's default JobRequeue=1)
+# comes back under the same id by itself, so a resubmission would start a second chain.
 if $cancelled; then
-  log "cancelled, so not resubmitting; resume by submitting the same command again"
+  log "SIGTERM, so not resubmitting: a scancel ends the chain here (resume by submitting the" \
+      "same command again); a preempted job that Slurm requeues comes back and resumes by itself"
   exit 3
 fi
 if [[ $resubmits -ge $max_resubmits ]]; then
   log "$max_resubmits resubmissions reached (JAMCAMPAIGN_MAX_RESUBMITS); resume by submitting again"
-  exit 3
+  exit "$status"
 fi
 
 # The new job inherits this environment (sbatch's default --export=ALL) and gets this allocation's
@@ -127,4 +151,4 @@ if ! next=$(sbatch --parsable --dependency=afterany:"$SLURM_JOB_ID" "${carry[@]}
   exit 3
 fi
 log "resubmitted as job $next (${carry[*]}), to start when this one ends"
-exit 3
+exit "$status"

@@ -145,12 +145,14 @@ check_complete() {
   grep -q ', 0 to run' "$tmp/$1/rerun.txt" || fail "$1: the rerun found work left: $(cat "$tmp/$1/rerun.txt")"
 }
 
-echo "== straight run"
-job=$(submit work1)
+echo "== straight run, its environment from JAMCAMPAIGN_ENV"
+echo 'export JAM_TEST_MARKER=from-the-env-file' > "$tmp/jam.env"
+job=$(submit work1 JAMCAMPAIGN_ENV="$tmp/jam.env")
 wait_for 120 queue_empty || fail "job $job still queued or running after 120 s"
 expect_exit "$job" 0
+grep -q "sourced JAMCAMPAIGN_ENV=$tmp/jam.env" "$(output work1 "$job")" || fail "job $job did not source JAMCAMPAIGN_ENV"
 check_complete work1
-echo "job $job completed the campaign"
+echo "job $job sourced its environment file and completed the campaign"
 
 echo "== straight run with mpirun instead of srun"
 job=$(submit work4 JAMCAMPAIGN_SRUN_MPI=none)
@@ -185,4 +187,20 @@ expect_exit "$again" 0
 check_resumed work3 "$job" "$again"
 check_complete work3
 echo "cancelled job $job checkpointed and stopped; job $again resumed and completed the campaign"
+echo "== requeued (what a preemption does to a job submitted with --requeue): the same job resumes"
+job=$(submit work5 SBATCH_REQUEUE=1)
+wait_for 60 started work5 "$job" || fail "job $job did not start the campaign within 60 s"
+scontrol requeue "$job" || fail "scontrol requeue $job failed"
+# Slurm holds a requeued job back for a while (its BeginTime); a preempted job waits for its
+# partition anyway. Let it start at once.
+pending() { [[ $(job_field "$1" JobState) == PENDING ]]; }
+wait_for 60 pending "$job" || fail "requeued job $job is not pending again: $(job_field "$job" JobState)"
+scontrol update JobId="$job" StartTime=now || fail "cannot release requeued job $job"
+wait_for 180 queue_empty || fail "requeued job $job did not finish within 180 s"
+expect_exit "$job" 0
+grep -q 'restart 1 of this job (requeued by Slurm)' "$(output work5 "$job")" || fail "job $job did not come back as a restart: $(cat "$(output work5 "$job")")"
+grep -q '(resumed)' "$(output work5 "$job")" || fail "requeued job $job resumed no checkpointed specimen job"
+grep -q 'resubmitted as job' "$(output work5 "$job")" && fail "requeued job $job also resubmitted itself"
+check_complete work5
+echo "job $job was requeued, came back under the same id and completed the campaign"
 echo "passed"
