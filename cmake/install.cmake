@@ -1,12 +1,19 @@
-# cmake --install build --prefix P: the binaries in P/bin, the campaigns in
-# P/share/jamcampaign/campaigns, and the engine as a CMake package, so that a site builds a
+# cmake --install build --prefix P: the binaries and the jamcampaign-mpirun launcher in P/bin, the
+# campaigns, the Slurm script and the Python reader in P/share/jamcampaign/{campaigns,slurm,python},
+# and the engine as a CMake package, so that a site builds a
 # module against it with find_package(jamcampaign) and target_link_libraries(... jam::core).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 install(TARGETS jamcampaign jamanalyze jambench jamjob RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/campaign/jamcampaign-mpirun
+        DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/campaigns/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/jamcampaign/campaigns)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/slurm/ DESTINATION ${CMAKE_INSTALL_DATADIR}/jamcampaign/slurm
+        USE_SOURCE_PERMISSIONS)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/ DESTINATION ${CMAKE_INSTALL_DATADIR}/jamcampaign/python
+        PATTERN "__pycache__" EXCLUDE)
 
 install(TARGETS jam_core EXPORT jamcampaignTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

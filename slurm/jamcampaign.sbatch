@@ -48,9 +48,18 @@ fi
 command_line=$(scontrol show job "$SLURM_JOB_ID" | sed -n 's/^ *Command=//p')
 script=${command_line% "$*"}
 [[ $script == /* ]] || script=$SLURM_SUBMIT_DIR/$script
-binary=${JAMCAMPAIGN:-$(cd "$(dirname "$script")/.." && pwd)/build/bin/jamcampaign}
+# The binary: JAMCAMPAIGN, else the build of the repository this script is in, else an installed
+# copy's (this script in PREFIX/share/jamcampaign/slurm, the binary in PREFIX/bin), else PATH's.
+binary=${JAMCAMPAIGN:-}
+if [[ -z $binary ]]; then
+  here=$(cd "$(dirname "$script")" && pwd)
+  for candidate in "$here/../build/bin/jamcampaign" "$here/../../../bin/jamcampaign" \
+                   "$(command -v jamcampaign || true)"; do
+    if [[ -n $candidate && -x $candidate ]]; then binary=$candidate; break; fi
+  done
+fi
 if [[ ! -x $binary ]]; then
-  log "no jamcampaign binary at $binary (build the repository or set JAMCAMPAIGN)"
+  log "no jamcampaign binary (looked at JAMCAMPAIGN, build/bin of this repository, PREFIX/bin and PATH): build the repository or set JAMCAMPAIGN"
   exit 2
 fi
 

@@ -8,13 +8,15 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log" 2>&1 || fail "cmake --install: $(tail -5 "$work/install.log")"
-for binary in jamcampaign jamanalyze jambench jamjob; do
+for binary in jamcampaign jamanalyze jambench jamjob jamcampaign-mpirun; do
   [ -x "$work/prefix/bin/$binary" ] || fail "no bin/$binary"
 done
 "$work/prefix/bin/jamjob" --version | grep -q "^jamjob " || fail "the installed jamjob does not run"
 [ -f "$work/prefix/share/jamcampaign/campaigns/quick.json" ] || fail "no campaigns"
 [ -f "$work/prefix/share/jamcampaign/campaigns/campaign.schema.json" ] || fail "no campaign schema"
 [ -f "$work/prefix/include/jamcampaign/system/simulation.hpp" ] || fail "no headers"
+[ -x "$work/prefix/share/jamcampaign/slurm/jamcampaign.sbatch" ] || fail "no executable slurm/jamcampaign.sbatch"
+[ -f "$work/prefix/share/jamcampaign/python/jamstore/__init__.py" ] || fail "no python/jamstore"
 cmake -S "$source/tests/cmake/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_BUILD_TYPE=Release > "$work/configure.log" 2>&1 || fail "the consumer does not configure: $(tail -5 "$work/configure.log")"
 cmake --build "$work/consumer" -j1 > "$work/build.log" 2>&1 || fail "the consumer does not build: $(tail -20 "$work/build.log")"
