@@ -120,8 +120,14 @@ int main(int argc, char** argv) {
     return *status;
   }
 
+  jam::core::Packing packing;
   try {
-    const jam::core::Packing packing = jam::core::read_packing_file(packing_path);
+    packing = jam::core::read_packing_file(packing_path);
+  } catch (const std::exception& e) {
+    std::cerr << "jambench: " << e.what() << "\n";
+    return 2;  // bad input, as in every binary: nothing run
+  }
+  try {
     jam::core::Material material;
     material.friction = friction;
     material.normal_damping = damping;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
+#include <optional>
 #include <regex>
 #include <vector>
 
@@ -43,16 +45,40 @@ double JsonFields::number(const std::string& key, double fallback,
   return x;
 }
 
+namespace {
+
+// The integer a JSON number stands for: an integer, or a float with an integral value that a
+// double holds exactly (2e5, 1.0e6: what the JSON Schema's "integer" accepts); none otherwise.
+std::optional<std::int64_t> integral_value(const json& v) {
+  if (v.is_number_integer()) {
+    if (v.is_number_unsigned() &&
+        v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+      return std::nullopt;
+    }
+    return v.get<std::int64_t>();
+  }
+  if (v.is_number_float()) {
+    const double x = v.get<double>();
+    if (std::isfinite(x) && x == std::floor(x) && std::abs(x) <= 9007199254740992.0) {
+      return static_cast<std::int64_t>(x);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::int64_t JsonFields::integer(const std::string& key, std::int64_t fallback, std::int64_t lowest,
                                  const std::string& expected) {
   const json* v = take(key);
   if (!v) {
     return fallback;
   }
-  if (!v->is_number_integer() || v->get<std::int64_t>() < lowest) {
+  const std::optional<std::int64_t> n = integral_value(*v);
+  if (!n || *n < lowest) {
     fail(at(key), expected);
   }
-  return v->get<std::int64_t>();
+  return *n;
 }
 
 std::int64_t JsonFields::required_integer(const std::string& key, std::int64_t lowest,
@@ -60,11 +86,11 @@ std::int64_t JsonFields::required_integer(const std::string& key, std::int64_t l
   const json* v = take(key);
   const std::string expected =
       "an integer from " + std::to_string(lowest) + " to " + std::to_string(highest);
-  if (!v || !v->is_number_integer() || v->get<std::int64_t>() < lowest ||
-      v->get<std::int64_t>() > highest) {
+  const std::optional<std::int64_t> n = v ? integral_value(*v) : std::nullopt;
+  if (!n || *n < lowest || *n > highest) {
     fail(at(key), expected);
   }
-  return v->get<std::int64_t>();
+  return *n;
 }
 
 bool JsonFields::boolean(const std::string& key, bool fallback) {

@@ -70,5 +70,10 @@ for binary in "$jamcampaign" "$jamanalyze" "$(dirname "$jamcampaign")/jamjob" "$
   "$binary" --help > help.log 2>&1 || fail "$(basename "$binary") --help: status $?"
   grep -q "Exit status: 0" help.log || fail "$(basename "$binary") --help shows no exit status"
 done
+# A packing jambench cannot read is bad input: status 2, as in every binary.
+echo "not a packing" > bad-packing.txt
+"$(dirname "$jamcampaign")/jambench" --packing bad-packing.txt --steps 10 > jambench.log 2>&1
+[ $? -eq 2 ] || fail "jambench on a bad packing did not exit 2: $(cat jambench.log)"
+grep -q "bad-packing.txt:1:" jambench.log || fail "jambench does not name the file and line: $(cat jambench.log)"
 "$jamcampaign" --help | grep -q "checkpoint-seconds FLOAT:POSITIVE=600" || fail "jamcampaign --help shows no default for --checkpoint-seconds: $("$jamcampaign" --help | grep checkpoint-seconds)"
 echo "ok: exports, figures in three formats, earlier output removed and nothing else, bad arguments and a store's folder refused before anything is touched, --version and --help"

@@ -66,6 +66,18 @@ TEST(JobJson, TheLocalRelaxationTakesItsDamping) {
   EXPECT_EQ(relax.local_damping, 0.5);
 }
 
+TEST(JobJson, AnIntegerWrittenAsAFloatIsTheInteger) {
+  // 2e5 is an integer to the JSON Schema (and to anyone reading it); 2.5 and 1e300 are not.
+  json j = valid_job();
+  j["stages"][1]["relax"]["max_steps"] = 2e5;
+  j["stages"][0]["insert"]["seed"] = 1.0e6;
+  const auto job = parse_job(j, "job.json");
+  EXPECT_EQ(std::get<jam::core::RelaxStage>(job.stages[1]).max_steps, 200000);
+  EXPECT_EQ(std::get<jam::core::InsertStage>(job.stages[0]).seed, 1000000u);
+  j["stages"][1]["relax"]["max_steps"] = 1e300;
+  EXPECT_THROW(parse_job(j, "job.json"), JobSpecError);
+}
+
 TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
   struct Case {
     std::function<void(json&)> spoil;
