@@ -229,7 +229,7 @@ int main(int argc, char** argv) {
       "--with", merged,
       "STORE.h5: analyse this store's jobs together with those of STORE (a study split into "
       "campaigns, e.g. compression tests in one and shear tests in another, of the same grains; "
-      "set names must differ); repeatable");
+      "no job, set and index, in two stores); repeatable");
   auto* compare_option =
       app.add_option("--compare", compared,
                      "REF.h5 CAND.h5 [CAND.h5 ...]: the error of each answer of each candidate "

@@ -142,9 +142,9 @@ MinimalJammingDensity minimal_jamming_density(const std::vector<double>& initial
                     " tests leave too few distinct phi_0 at or below and above every candidate "
                     "(needs at least " +
                     std::to_string(options.minimum_plateau_tests + options.minimum_rising_tests) +
-                    " tests of distinct phi_0: " +
-                    std::to_string(options.minimum_plateau_tests) + " on the plateau and " +
-                    std::to_string(options.minimum_rising_tests) + " above it)";
+                    " tests of distinct phi_0: " + std::to_string(options.minimum_plateau_tests) +
+                    " on the plateau and " + std::to_string(options.minimum_rising_tests) +
+                    " above it)";
     return result;
   }
   result.phi_jm = plateau->mean;

@@ -498,13 +498,13 @@ CampaignAnalysis read_campaign(const campaign::StoreReader& store) {
   return a;
 }
 
-// The set names of a store's jobs.
-std::set<std::string> set_names(const campaign::StoreReader& store) {
-  std::set<std::string> names;
+// The jobs of a store as (set, index).
+std::set<std::pair<std::string, std::size_t>> job_labels(const campaign::StoreReader& store) {
+  std::set<std::pair<std::string, std::size_t>> labels;
   for (const auto& job : store.jobs()) {
-    names.insert(job.set);
+    labels.emplace(job.set, job.set_index);
   }
-  return names;
+  return labels;
 }
 
 // Appends the jobs read from another store to a.
@@ -537,13 +537,15 @@ void merge(CampaignAnalysis& a, CampaignAnalysis&& other) {
 CampaignAnalysis analyse_campaign(const campaign::StoreReader& store,
                                   const std::vector<const campaign::StoreReader*>& others) {
   CampaignAnalysis a = read_campaign(store);
-  std::set<std::string> sets = set_names(store);
+  std::set<std::pair<std::string, std::size_t>> labels = job_labels(store);
   for (const campaign::StoreReader* other : others) {
-    for (const auto& name : set_names(*other)) {
-      if (!sets.insert(name).second) {
-        throw campaign::StoreError(other->path() + ": its set " + name +
-                                   " is also a set of another store analysed with it; the "
-                                   "tables would not tell their jobs apart");
+    for (const auto& [set, index] : job_labels(*other)) {
+      if (!labels.emplace(set, index).second) {
+        throw campaign::StoreError(other->path() + ": its job " + set + " " +
+                                   std::to_string(index) +
+                                   " is also a job of another store analysed with it; the "
+                                   "tables would not tell them apart (parts of one set must "
+                                   "hold different jobs: \"part\" in campaigns/README.md)");
       }
     }
     CampaignAnalysis more = read_campaign(*other);

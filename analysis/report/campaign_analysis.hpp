@@ -142,8 +142,9 @@ const CompressionTest* reference_test(const CampaignAnalysis& analysis, double p
 /// campaigns that each fit a session (e.g. compression tests in one, shear tests in another,
 /// for the critical states against the loosest jammed line of the same grains). The campaign's
 /// name, hash and systematic errors are the first store's. Throws campaign::StoreError when
-/// two stores hold a set of the same name (their tables would not tell the jobs apart) or when
-/// their specimen sizes do not overlap within 10 % (the answers depend on N).
+/// two stores hold a job of the same set and index (the tables would not tell them apart; parts
+/// of one set hold different indices) or when their specimen sizes do not overlap within 10 %
+/// (the answers depend on N).
 CampaignAnalysis analyse_campaign(const campaign::StoreReader& store,
                                   const std::vector<const campaign::StoreReader*>& others = {});
 

@@ -51,8 +51,7 @@ namespace {
 // double holds exactly (2e5, 1.0e6: what the JSON Schema's "integer" accepts); none otherwise.
 std::optional<std::int64_t> integral_value(const json& v) {
   if (v.is_number_integer()) {
-    if (v.is_number_unsigned() &&
-        v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)) {
       return std::nullopt;
     }
     return v.get<std::int64_t>();

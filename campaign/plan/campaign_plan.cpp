@@ -156,6 +156,10 @@ struct SetSpec {
   std::optional<std::int64_t> from_count;
   std::string from_path;
   std::optional<JobRole> role;  ///< as stated
+  /// "part": the set is jobs first .. first + count − 1 of a set of `whole` jobs (the same jobs,
+  /// draws and hashes), so that one set can be split into campaigns that each fit a session.
+  std::size_t first = 0;
+  std::optional<std::size_t> whole;
 };
 
 void parse_from(JsonFields& f, SetSpec& s) {
@@ -208,6 +212,23 @@ SetSpec parse_set(const json& entry, const std::string& path, const std::string&
   }
   if (f.has("from")) {
     parse_from(f, s);
+  }
+  if (f.has("part")) {
+    JsonFields part = f.object("part");
+    s.whole = static_cast<std::size_t>(part.required_integer("of", 1, max_jobs_per_set));
+    s.first = static_cast<std::size_t>(
+        part.required_integer("first", 0, static_cast<std::int64_t>(*s.whole) - 1));
+    part.finish();
+    if (!s.from_set.empty()) {
+      f.fail(f.at("part"), "no part beside \"from\" (a part of a set that inserts its specimens)");
+    }
+    if (!s.count) {
+      f.fail(f.at("count"), "the number of jobs of this part (with \"part\")");
+    }
+    if (s.first + static_cast<std::size_t>(*s.count) > *s.whole) {
+      f.fail(f.at("count"), "at most " + std::to_string(*s.whole - s.first) +
+                                " jobs (part.first + count <= part.of)");
+    }
   }
   f.finish();
   return s;
@@ -382,9 +403,10 @@ SetCounts count_jobs(const CampaignSpec& spec, const std::vector<std::size_t>& o
     } else {
       check.fail(JsonFields::join(s.path, "count"), "the number of jobs (or a listed parameter)");
     }
-    if (listed && *listed != c.counts[k]) {
-      check.fail(s.path + ".parameters",
-                 "lists of the set's job count (" + std::to_string(c.counts[k]) + ")");
+    const std::size_t whole = s.whole.value_or(c.counts[k]);
+    if (listed && *listed != whole) {
+      check.fail(s.path + ".parameters", "lists of the set's job count (" + std::to_string(whole) +
+                                             (s.whole ? ", the whole set's: part.of" : "") + ")");
     }
   }
   return c;
@@ -427,14 +449,14 @@ void number_jobs(Building& b, CampaignPlan& plan) {
 // The job's description with the set's parameters substituted, and the job parsed from it.
 void describe_job(const Building& b, const CampaignPlan& plan, const SetSpec& s, std::size_t k,
                   PlannedJob& job, std::set<std::string>& used) {
-  const std::size_t j = job.set_index;
+  const std::size_t j = job.set_index;  // in the whole set, for a part
   json values = json::object();
   values["index"] = j;
   values["seed"] =
       static_cast<std::int64_t>(std::ldexp(seeded_draw(plan.seed, s.name, "$seed", j), 31));
   job.parameters = json::object();
   for (const auto& p : s.parameters) {
-    values[p.name] = parameter_value(p, plan.seed, s.name, j, b.counts.counts[k]);
+    values[p.name] = parameter_value(p, plan.seed, s.name, j, s.whole.value_or(b.counts.counts[k]));
     job.parameters[p.name] = values[p.name];
   }
   json description = b.spec.defaults;
@@ -521,7 +543,7 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
   PlannedJob& job = plan.jobs[b.first[k] + j];
   job.index = b.first[k] + j;
   job.set = s.name;
-  job.set_index = j;
+  job.set_index = s.first + j;
   plan.sets[k].jobs.push_back(job.index);
   describe_job(b, plan, s, k, job, used);
   if (j == 0) {
@@ -537,9 +559,9 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
   const auto [it, fresh] = b.job_by_hash.emplace(job.hash, job.index);
   if (!fresh) {
     const PlannedJob& twin = plan.jobs[it->second];
-    b.check.fail(s.path, "distinct jobs (job " + std::to_string(j) + " is identical to job " +
-                             std::to_string(twin.set_index) + " of set " + twin.set +
-                             "; use \"$seed\" or \"$index\" to make them differ)");
+    b.check.fail(s.path, "distinct jobs (job " + std::to_string(job.set_index) +
+                             " is identical to job " + std::to_string(twin.set_index) + " of set " +
+                             twin.set + "; use \"$seed\" or \"$index\" to make them differ)");
   }
 }
 

@@ -91,12 +91,12 @@ TEST(CampaignAnalysis, StoresOfOneStudyAreAnalysedTogether) {
   ASSERT_EQ(both.merged_store_paths.size(), 1u);
   EXPECT_EQ(both.merged_store_paths[0], renamed.path());
   EXPECT_EQ(both.campaign_name, alone.campaign_name);
-  // The same sets twice cannot be told apart in the tables: refused, naming the set.
+  // The same jobs twice cannot be told apart in the tables: refused, naming the job.
   try {
     analyse_campaign(whole, {&whole});
     ADD_FAILURE() << "a store analysed with itself was accepted";
   } catch (const campaign::StoreError& e) {
-    EXPECT_NE(std::string(e.what()).find("is also a set of another store"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("is also a job of another store"), std::string::npos)
         << e.what();
   }
   fs::remove_all(folder);

@@ -52,6 +52,38 @@ TEST(CampaignPlan, LinearSweepEndpointsAndSeedsDiffer) {
   EXPECT_GT(plan.jobs[0].estimated_steps, 0.0);
 }
 
+TEST(CampaignPlan, APartOfASetIsTheSameJobsAsInTheWholeSet) {
+  // A set of 5 jobs split into parts of 2 and 3: the same parameters, seeds and hashes.
+  json whole_set = compression_set();
+  whole_set["count"] = 5;
+  whole_set["parameters"]["b"] = {{"uniform", {0.0, 1.0}}};
+  whole_set["stages"][2]["isotropic"]["target_pressure"] = "$b";
+  const CampaignPlan whole = plan_campaign(campaign_with(json::array({whole_set})), "c");
+  json second = whole_set;
+  second["count"] = 3;
+  second["part"] = {{"first", 2}, {"of", 5}};
+  const CampaignPlan part = plan_campaign(campaign_with(json::array({second})), "c");
+  ASSERT_EQ(part.jobs.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(part.jobs[k].set_index, k + 2);
+    EXPECT_EQ(part.jobs[k].hash, whole.jobs[k + 2].hash) << k;
+    EXPECT_EQ(part.jobs[k].parameters, whole.jobs[k + 2].parameters) << k;
+  }
+  // A part past the whole set's end, a part without a count and a part of a from-set are
+  // refused, naming the field.
+  json past = second;
+  past["count"] = 4;
+  EXPECT_NE(error_of(campaign_with(json::array({past}))).find("sets[0].count: expected at most 3"),
+            std::string::npos);
+  json uncounted = second;
+  uncounted.erase("count");
+  EXPECT_NE(error_of(campaign_with(json::array({uncounted}))).find("sets[0].count"),
+            std::string::npos);
+  json listed = second;
+  listed["parameters"]["phi_0"] = {{"list", {0.5, 0.52, 0.54}}};
+  EXPECT_NE(error_of(campaign_with(json::array({listed}))).find("part.of"), std::string::npos);
+}
+
 TEST(CampaignPlan, TheIdentityIsTheFilesAndTheEnginesResultsVersion) {
   const json campaign = campaign_with(json::array({compression_set()}));
   const CampaignPlan plan = plan_campaign(campaign, "c");
