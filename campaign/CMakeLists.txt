@@ -34,6 +34,7 @@ jam_library(campaign
   store/store_reader.cpp
   run/atomic_file.cpp
   run/job_files.cpp
+  run/live_job.cpp
   run/set_aside.cpp
   run/store_lock.cpp
   run/store_path.cpp

@@ -26,6 +26,7 @@ struct Request {
   std::string campaign_path, status_store, calibration_store, format = "text";
   jam::campaign::RunOptions options;
   bool dry_run = false;
+  bool watch = false;     ///< with --status: redraw until the campaign stops
   int planned_ranks = 0;  ///< 0: this run's ranks
   int cores = 0;          ///< for the suggested sbatch line; 0: as many as help
 };
@@ -47,7 +48,8 @@ void describe_command_line(CLI::App& app, Request& r) {
   app.add_flag("--dry-run", r.dry_run,
                "plan the campaign (jobs, critical path, wall time on P ranks, store size, an "
                "sbatch line); run nothing");
-  app.add_option("--format", r.format, "how the plan is printed: text, or json (one object)")
+  app.add_option("--format", r.format,
+                 "how the plan (or --status) is printed: text, or json (one object)")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   app.add_option("--ranks", r.planned_ranks, "with --dry-run: plan for this many ranks")
@@ -60,6 +62,9 @@ void describe_command_line(CLI::App& app, Request& r) {
   app.add_option("--status", r.status_store,
                  "print the progress of the campaign writing (or having written) this store: "
                  "done, running, failed, remaining, throughput, time left; read-only");
+  app.add_flag("--watch", r.watch,
+               "with --status: print it again every --status-seconds until the campaign is no "
+               "longer running (Ctrl-C stops watching)");
   app.add_option("--checkpoint-seconds", r.options.checkpoint_seconds,
                  "wall time between a running job's checkpoints [s]")
       ->check(finite_positive)
@@ -73,6 +78,9 @@ void describe_command_line(CLI::App& app, Request& r) {
 std::string inconsistency(const Request& r) {
   if (!r.status_store.empty()) {
     return r.campaign_path.empty() ? "" : "--status takes a store, not a campaign file";
+  }
+  if (r.watch) {
+    return "--watch watches a --status STORE";
   }
   if (r.campaign_path.empty()) {
     return "a campaign file is required (or --status STORE)";
@@ -176,9 +184,14 @@ int main(int argc, char** argv) {
     return finish(jam::cli::usage_error);
   }
   if (!request.status_store.empty()) {
-    return finish(
-        rank == 0 ? jam::campaign::print_store_status(std::cout, std::cerr, request.status_store)
-                  : ExitStatus::complete);
+    if (request.watch) {
+      jam::campaign::catch_interrupts();
+    }
+    const jam::campaign::StatusRequest status{request.format == "json", request.watch,
+                                              request.options.status_seconds};
+    return finish(rank == 0 ? jam::campaign::print_store_status(std::cout, std::cerr,
+                                                                request.status_store, status)
+                            : ExitStatus::complete);
   }
   return finish(plan_and_run(request, rank, ranks));
 }

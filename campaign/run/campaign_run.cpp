@@ -63,7 +63,8 @@ int refuse(const StoreError& e, int status) {
 }
 
 int run_rank_zero(const CampaignPlan& plan, const RunOptions& options, MPI_Comm comm) {
-  LocalWorker local(plan, options.store_path, options.checkpoint_seconds);
+  LocalWorker local(plan, options.store_path, options.checkpoint_seconds,
+                    live_seconds(options.status_seconds));
   Workers workers(local, comm);
   int status = ExitStatus::complete;
   try {

@@ -6,6 +6,8 @@
 
 #include "protocol/job_runner.hpp"
 #include "protocol/job_state_file.hpp"
+#include "run/atomic_file.hpp"
+#include "run/live_job.hpp"
 
 namespace jam::campaign {
 
@@ -51,6 +53,10 @@ auto job_file(const std::string& what, Io&& io) {
 
 }  // namespace
 
+double live_seconds(double status_seconds) {
+  return std::clamp(0.5 * status_seconds, 1.0, 5.0);
+}
+
 Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFiles& files,
                       const ExecutionControl& control) {
   const PlannedJob& job = plan.jobs.at(index);
@@ -83,8 +89,23 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     }
     const std::int64_t slice = steps_per_slice(job.grains);
     auto last_checkpoint = Clock::now();
+    auto last_live = Clock::now();
+    std::int64_t steps_at_live = runner->result().steps;
     while (!runner->run(slice)) {
       steps = runner->result().steps;
+      const double since_live = std::chrono::duration<double>(Clock::now() - last_live).count();
+      if (since_live >= control.live_seconds) {
+        const double rate = static_cast<double>(steps - steps_at_live) / since_live;
+        job_file("live state", [&] {
+          write_file_atomically(
+              files.live(job.hash),
+              live_job_json(live_job(job, control.rank, runner->result(), rate)).dump(),
+              "live state");
+          return 0;
+        });
+        last_live = Clock::now();
+        steps_at_live = steps;
+      }
       const bool stop = control.stop_requested && control.stop_requested();
       if (stop || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >=
                       control.checkpoint_seconds) {
@@ -96,6 +117,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
         last_checkpoint = Clock::now();
       }
       if (stop) {
+        std::filesystem::remove(files.live(job.hash));
         execution.end = ExecutionEnd::interrupted;
         execution.steps = steps;
         execution.wall_seconds = wall_seconds();
@@ -113,6 +135,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       return 0;
     });
     std::filesystem::remove(checkpoint);
+    std::filesystem::remove(files.live(job.hash));
     files.forget_earlier_runs(job.hash);
     execution.end = ExecutionEnd::done;
   } catch (const JobFileError&) {
@@ -127,6 +150,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       return 0;
     });
     std::filesystem::remove(checkpoint);
+    std::filesystem::remove(files.live(job.hash));
     files.forget_earlier_runs(job.hash);
     return execution;
   }

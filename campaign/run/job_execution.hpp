@@ -27,22 +27,31 @@ enum class ExecutionEnd { done, failed, interrupted };
 /// What execute_job reports.
 struct Execution {
   ExecutionEnd end = ExecutionEnd::done;
-  std::string failure;        ///< the reason, when failed
-  double wall_seconds = 0.0;  ///< [s] of every run of the job (earlier ones up to their checkpoints)
-  std::int64_t steps = 0;     ///< of the whole job so far
-  std::string outcome;        ///< the last stage's outcome, when done
-  bool resumed = false;       ///< started from a checkpoint
+  std::string failure;  ///< the reason, when failed
+  double wall_seconds =
+      0.0;                 ///< [s] of every run of the job (earlier ones up to their checkpoints)
+  std::int64_t steps = 0;  ///< of the whole job so far
+  std::string outcome;     ///< the last stage's outcome, when done
+  bool resumed = false;    ///< started from a checkpoint
 };
 
 /// When to checkpoint and stop.
 struct ExecutionControl {
   double checkpoint_seconds = 600.0;     ///< wall time between checkpoints [s]
   std::function<bool()> stop_requested;  ///< polled about every 0.1 s of stepping
+  int rank = 0;                          ///< of the worker, for the live file
+  double live_seconds = 5.0;             ///< wall time between live files (run/live_job.hpp) [s]
 };
 
+/// The wall time between a running job's live files for a master that prints its status every
+/// status_seconds: half of it, within [1, 5] s, so that --status always finds one fresher than
+/// its own interval.
+double live_seconds(double status_seconds);
+
 /// Runs plan.jobs[job] to its end or until stop_requested() (then checkpoints). A finished job
-/// leaves files.result(hash); a failed one files.failure(hash) and no numbers. Throws
-/// JobFileError when a job file cannot be written or read.
+/// leaves files.result(hash); a failed one files.failure(hash) and no numbers. While it runs,
+/// files.live(hash) says what it is doing, every live_seconds; it is removed when the job ends.
+/// Throws JobFileError when a job file cannot be written or read.
 Execution execute_job(const CampaignPlan& plan, std::size_t job, const JobFiles& files,
                       const ExecutionControl& control);
 

@@ -27,6 +27,10 @@ std::filesystem::path JobFiles::failure(const std::string& hash) const {
   return folder_ / (hash + ".failed.json");
 }
 
+std::filesystem::path JobFiles::live(const std::string& hash) const {
+  return folder_ / (hash + ".live.json");
+}
+
 std::filesystem::path JobFiles::status() const {
   return folder_ / "status.json";
 }
@@ -44,8 +48,7 @@ double JobFiles::earlier_wall_seconds(const std::string& hash) const {
 }
 
 void JobFiles::write_earlier_wall_seconds(const std::string& hash, double seconds) const {
-  write_file_atomically(earlier_runs(hash),
-                        nlohmann::json{{"wall_seconds", seconds}}.dump() + "\n",
+  write_file_atomically(earlier_runs(hash), nlohmann::json{{"wall_seconds", seconds}}.dump() + "\n",
                         "wall-time record");
 }
 

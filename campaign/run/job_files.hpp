@@ -34,6 +34,8 @@ class JobFiles {
   std::filesystem::path failure(const std::string& hash) const;
   /// The master's progress snapshot (JSON), read by jamcampaign --status.
   std::filesystem::path status() const;
+  /// What a running job is doing (JSON, run/live_job.hpp), read by jamcampaign --status.
+  std::filesystem::path live(const std::string& hash) const;
 
   /// Wall time [s] that earlier runs of a checkpointed job spent up to its checkpoint (0 when
   /// it has none).

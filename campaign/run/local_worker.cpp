@@ -6,10 +6,11 @@
 namespace jam::campaign {
 
 LocalWorker::LocalWorker(const CampaignPlan& plan, const std::string& store_path,
-                         double checkpoint_seconds)
+                         double checkpoint_seconds, double live_seconds)
     : plan_(plan),
       store_path_(store_path),
       checkpoint_seconds_(checkpoint_seconds),
+      live_seconds_(live_seconds),
       thread_([this] { serve(); }) {}
 
 LocalWorker::~LocalWorker() {
@@ -47,9 +48,10 @@ std::optional<JobReport> LocalWorker::wait_for_report(std::chrono::milliseconds 
 void LocalWorker::serve() {
   // The job folder is the master's to create, once it has accepted the store.
   std::optional<JobFiles> files;
-  const ExecutionControl control{checkpoint_seconds_, [this] {
-                                   return stop_.load() || interrupt_requested() || launcher_lost();
-                                 }};
+  const ExecutionControl control{
+      checkpoint_seconds_,
+      [this] { return stop_.load() || interrupt_requested() || launcher_lost(); }, 0,
+      live_seconds_};
   for (;;) {
     std::size_t job = 0;
     {

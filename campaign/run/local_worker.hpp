@@ -30,7 +30,8 @@ class LocalWorker {
  public:
   /// Starts the thread; jobs write their files beside store_path, checkpointing every
   /// checkpoint_seconds [s] of wall time.
-  LocalWorker(const CampaignPlan& plan, const std::string& store_path, double checkpoint_seconds);
+  LocalWorker(const CampaignPlan& plan, const std::string& store_path, double checkpoint_seconds,
+              double live_seconds);
   LocalWorker(const LocalWorker&) = delete;
   LocalWorker& operator=(const LocalWorker&) = delete;
   /// Stops a running job (it checkpoints) and joins the thread.
@@ -50,6 +51,7 @@ class LocalWorker {
   const CampaignPlan& plan_;
   const std::string store_path_;
   const double checkpoint_seconds_;
+  const double live_seconds_;  ///< between a running job's live files [s]
   std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<std::size_t> job_;  // given, not yet taken by the thread

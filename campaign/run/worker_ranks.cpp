@@ -142,7 +142,10 @@ void serve_jobs(const CampaignPlan& plan, const RunOptions& options, MPI_Comm co
     }
     return arrived != 0;
   };
-  const ExecutionControl control{options.checkpoint_seconds, stop_requested};
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const ExecutionControl control{options.checkpoint_seconds, stop_requested, rank,
+                                 live_seconds(options.status_seconds)};
   for (;;) {
     const MPI_Status status = wait_for_master(comm);
     if (status.MPI_TAG == stop_tag) {  // a stop that crossed the end of a job

@@ -19,6 +19,28 @@ grep -Eq "[0-9]+ done, [0-9]+ running, 0 failed, [0-9]+ remaining of 5 jobs" sta
 grep -q "running: job [0-9]* (.*) on rank [01] for" status.log || fail "no running job listed"
 grep -q "particle-steps/s per worker" status.log || fail "no throughput"
 grep -q " left" status.log || fail "no time left"
+# Each running job's live state, from its worker's live file (written every second here), in
+# the JSON status: polled while the run goes on, not timed.
+live=""
+while kill -0 "$leader" 2>/dev/null; do
+  "$bin/jamcampaign" --status store.h5 --format json > status.json 2> status.err || fail "--status --format json: $(cat status.err)"
+  live=$(/usr/bin/python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["state"] == "running", d["state"]
+for r in d["running"]:
+    if r.get("stage"):
+        missing = [k for k in ("job", "set", "index", "stage", "strain_1", "p", "q", "z", "steps",
+                               "steps_per_second", "eta_seconds") if k not in r]
+        assert not missing, missing
+        print(r["stage"], r["steps"])
+        break' status.json) || fail "--status --format json: $(cat status.json)"
+  [ -n "$live" ] && break
+  sleep 0.2
+done
+[ -n "$live" ] || fail "no running job's live state appeared before the run ended"
+"$bin/jamcampaign" --status store.h5 | grep -q "running: .* eps_1 .* p' .* Z .* steps" ||
+  fail "the text status shows no live state"
 kill -USR1 "$leader"
 wait "$leader"; code=$?
 [ "$code" -eq 3 ] || fail "the stopped run gave status $code, not 3"
@@ -28,7 +50,7 @@ after=$(sha256sum < store.h5)
 status
 grep -q "stopped before its end" status.log || fail "a stopped campaign not reported: $(cat status.log)"
 [ "$(sha256sum < store.h5)" = "$after" ] || fail "--status changed the store"
-echo "ok: --status on a running and a stopped campaign, status lines time-stamped"
+echo "ok: --status on a running and a stopped campaign (live state: $live), status lines time-stamped"
 
 # The job interrupted above reports, resumed, its earlier run's time too.
 interrupted=$(grep -o "\[interrupted\] job [0-9]*" run.log | head -1 | awk '{print $3}')
@@ -41,6 +63,21 @@ awk -v t="$total" -v e="$earlier" 'BEGIN { exit !(t + 0.05 >= e) }' ||
 status
 grep -q "complete" status.log || fail "a complete campaign not reported complete: $(cat status.log)"
 grep -q "5 done, 0 running, 0 failed, 0 remaining of 5 jobs" status.log || fail "wrong counts: $(cat status.log)"
+"$bin/jamcampaign" --status store.h5 --format json | /usr/bin/python3 -c '
+import json, sys
+d = json.load(sys.stdin)
+assert d["state"] == "complete" and d["done"] == 5 and d["running"] == [], d' ||
+  fail "--status --format json of a complete store"
+# A master killed outright (kill -9) is reported gone at once, not "running" until it is silent.
+"$bin/jamcampaign-mpirun" 1 "$campaign" --store killed.h5 --status-seconds 0.2 \
+  --checkpoint-seconds 0.1 > killed-run.log 2>&1 &
+killed_leader=$!
+wait_for_checkpoint "killed.h5"
+master=$(/usr/bin/python3 -c 'import json; print(json.load(open("killed.h5.jobs/status.json"))["pid"])')
+kill -9 "$master"
+wait "$killed_leader" 2>/dev/null
+"$bin/jamcampaign" --status killed.h5 > killed.log 2>&1
+grep -q "is gone: it was killed" killed.log || fail "a killed master not reported: $(cat killed.log)"
 "$bin/jamcampaign" --status nowhere.h5 > missing.log 2>&1; code=$?
 [ "$code" -eq 2 ] || fail "--status of no store gave status $code, not 2"
 # The plan refitted from the finished store: with --format json stdout is one JSON object.
