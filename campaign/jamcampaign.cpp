@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/usage.hpp"
@@ -26,9 +27,10 @@ struct Request {
   std::string campaign_path, status_store, calibration_store, format = "text";
   jam::campaign::RunOptions options;
   bool dry_run = false;
-  bool watch = false;     ///< with --status: redraw until the campaign stops
-  int planned_ranks = 0;  ///< 0: this run's ranks
-  int cores = 0;          ///< for the suggested sbatch line; 0: as many as help
+  bool watch = false;        ///< with --status: redraw until the campaign stops
+  bool store_given = false;  ///< --store on the command line (an empty one is refused)
+  int planned_ranks = 0;     ///< 0: this run's ranks
+  int cores = 0;             ///< for the suggested sbatch line; 0: as many as help
 };
 
 // A finite number > 0: NaN passes CLI::PositiveNumber and would disable checkpoints.
@@ -102,7 +104,7 @@ int plan_and_run(Request& r, int rank, int ranks) {
       model =
           jam::campaign::calibrate_cost_model(r.calibration_store, rank == 0 ? &table : nullptr);
     }
-    if (r.options.store_path.empty()) {
+    if (r.options.store_path.empty() && !r.store_given) {
       r.options.store_path = plan.name + ".h5";
     }
     // One spelling for every path to the same store: a symbolic link or ".." cannot give two
@@ -148,6 +150,11 @@ constexpr const char* exit_statuses =
     "status 3); 4 another error.";
 
 int main(int argc, char** argv) {
+  // The store is written through MPI-IO on one rank. Open MPI 4.1's own MPI-IO (OMPIO) cannot
+  // reopen a file whose name is one character and overflows a buffer on names of 240 bytes or
+  // more; ROMIO has neither fault. Open MPI takes it when OMPIO is excluded; a user's choice of
+  // OMPI_MCA_io stands, and other MPIs ignore the variable.
+  ::setenv("OMPI_MCA_io", "^ompio", 0);
   // Rank 0 runs jobs on a second thread that never calls MPI: MPI from the main thread only.
   int threading = MPI_THREAD_SINGLE;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &threading);
@@ -176,6 +183,7 @@ int main(int argc, char** argv) {
   if (const auto status = jam::cli::parse_command_line(app, argc, argv, rank == 0)) {
     return finish(*status);
   }
+  request.store_given = app.count("--store") > 0;
   if (const std::string wrong = inconsistency(request); !wrong.empty()) {
     if (rank == 0) {
       std::cerr << "jamcampaign: " << wrong << "\nRun with --help for more information."

@@ -63,5 +63,17 @@ sed 's/"seed": 7/"seed": 1e999/' tiny.json > overflow.json
 timeout 60 "$jamcampaign" overflow.json > overflow.log 2>&1; status=$?
 [ "$status" -eq 2 ] || fail "1e999 gave status $status, not 2"
 grep -q "overflow.json: line [0-9]*, column [0-9]*: the number 1e999" overflow.log || fail "1e999 without its place: $(cat overflow.log)"
+# Store names: an empty one, a folder's (trailing '/'), a literal '~/', and a name too long for
+# its companion files are refused (status 2, nothing written); a one-character name runs.
+for bad in "" "folder/" "~/tiny.h5" "$(printf 'a%.0s' $(seq 1 240))"; do
+  timeout 60 "$jamcampaign" tiny.json --store "$bad" > name.log 2>&1; status=$?
+  [ "$status" -eq 2 ] || fail "--store '$bad' gave status $status, not 2: $(tail -2 name.log)"
+done
+ls a* > /dev/null 2>&1 && fail "a refused long store name left files: $(ls a*)"
+timeout 120 "$jamcampaign" tiny.json --store z > z.log 2>&1 || fail "--store z: status $?: $(tail -3 z.log)"
+timeout 60 "$jamcampaign" tiny.json --store z > z2.log 2>&1 || fail "--store z again: $(tail -3 z2.log)"
+grep -q ", 0 to run" z2.log || fail "--store z: the rerun found work left: $(tail -3 z2.log)"
+ls z.damaged-* > /dev/null 2>&1 && fail "--store z set its own new store aside"
+echo "ok: empty, folder, '~/' and over-long store names refused; a one-character store runs and resumes"
 echo "ok: options that are not finite numbers > 0 refused; an unwritable folder named with its reason; 1e999 placed"
 echo "ok: a text file, the campaign file, a folder, a FIFO, /dev/null and a fake HDF5 file refused, untouched"
