@@ -8,24 +8,20 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "support/straight_branch.hpp"
+
 #include "statistics/student_t.hpp"
 
 namespace jam::analysis {
 namespace {
 
-CompressionBranch straight(double phi_at_zero, double slope, double top) {
-  CompressionBranch b;
-  for (double p = 0.0; p <= top + 1e-12; p += 0.001) {
-    b.solid_fraction.push_back(phi_at_zero + slope * p);
-    b.pressure.push_back(p);
-  }
-  return b;
-}
+using test::straight_branch;
 
 // Three branches 0.570, 0.574, 0.578 + p': the line 0.574 + p' with standard error 0.004/√3.
 LoosestJammedLine three_tests() {
-  return LoosestJammedLine(
-      {straight(0.570, 1.0, 0.05), straight(0.574, 1.0, 0.05), straight(0.578, 1.0, 0.05)}, 1e-5);
+  return LoosestJammedLine({straight_branch(0.570, 1.0, 0.05), straight_branch(0.574, 1.0, 0.05),
+                            straight_branch(0.578, 1.0, 0.05)},
+                           1e-5);
 }
 
 TEST(LineCoincidence, SignedDistancesAndTheirErrors) {

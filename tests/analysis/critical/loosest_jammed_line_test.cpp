@@ -7,22 +7,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "support/straight_branch.hpp"
+
 namespace jam::analysis {
 namespace {
 
-// A straight branch φ = phi_at_zero + slope·p' sampled at p' = 0, 0.001, ..., top.
-CompressionBranch straight(double phi_at_zero, double slope, double top) {
-  CompressionBranch b;
-  for (double p = 0.0; p <= top + 1e-12; p += 0.001) {
-    b.solid_fraction.push_back(phi_at_zero + slope * p);
-    b.pressure.push_back(p);
-  }
-  return b;
-}
+using test::straight_branch;
 
 TEST(LoosestJammedLine, TheMeanOfStraightBranchesAndItsStandardError) {
   const LoosestJammedLine line(
-      {straight(0.570, 1.0, 0.05), straight(0.574, 1.0, 0.04), straight(0.578, 1.0, 0.06)}, 1e-5);
+      {straight_branch(0.570, 1.0, 0.05), straight_branch(0.574, 1.0, 0.04),
+       straight_branch(0.578, 1.0, 0.06)},
+      1e-5);
   EXPECT_EQ(line.tests(), 3u);
   EXPECT_DOUBLE_EQ(line.measured_from(), 0.001);  // the first sample at or above 1e-5
   EXPECT_NEAR(line.measured_to(), 0.04, 1e-12);   // the shortest branch
@@ -34,7 +30,8 @@ TEST(LoosestJammedLine, TheMeanOfStraightBranchesAndItsStandardError) {
 }
 
 TEST(LoosestJammedLine, NeverExtrapolates) {
-  const LoosestJammedLine line({straight(0.570, 1.0, 0.05), straight(0.574, 1.0, 0.02)}, 1e-5);
+  const LoosestJammedLine line(
+      {straight_branch(0.570, 1.0, 0.05), straight_branch(0.574, 1.0, 0.02)}, 1e-5);
   EXPECT_FALSE(line.at(0.0201));
   EXPECT_FALSE(line.at(0.0005));
   EXPECT_TRUE(line.at(0.02));
