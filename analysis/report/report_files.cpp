@@ -291,11 +291,15 @@ std::string loosest_jammed_line_table(const CampaignAnalysis& a) {
 }
 
 std::string specimens_table(const CampaignAnalysis& a) {
-  return csv_table("set,set_index,role,specimen,phi,p,z4\n", a.specimens,
+  // load_bearing: a network of grains with 4 contacts or more survives rattler removal (Z⁴ > 0).
+  // A specimen can carry p' > 0 without one: a gas's collisions, or a small frictional packing
+  // whose 4-core is empty (every grain has fewer than 4 contacts once rattlers are peeled off,
+  // though Z is about 5): analysis/README.md.
+  return csv_table("set,set_index,role,specimen,phi,p,z4,load_bearing\n", a.specimens,
                    [](std::ostream& row_out, const auto& s) {
                      row_out << s.label.set << ',' << s.label.set_index << ','
                              << campaign::role_name(s.role) << ',' << s.name << ',' << s.phi << ','
-                             << s.pressure << ',' << s.z4;
+                             << s.pressure << ',' << s.z4 << ',' << (s.z4 > 0.0 ? "true" : "false");
                    });
 }
 
