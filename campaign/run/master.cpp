@@ -145,6 +145,7 @@ void Master::record(int rank, const JobReport& report) {
 }
 
 void Master::inform_watchers() {
+  lock_.keep();
   const bool due = seconds_since(last_status_) >= options_.status_seconds;
   if (due) {
     last_status_ = Clock::now();
