@@ -1,4 +1,5 @@
 #include "job/starting_specimen.hpp"
+#include "io/regular_file.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -22,6 +23,9 @@ enum class StartFormat { state, packing, lammps_data };
 // Told by content: the state file's magic, or a LAMMPS header line "N atoms" in the first
 // 100 lines (a packing's lines hold only numbers and its "# N L" comment).
 StartFormat format_of(const std::string& path) {
+  if (const std::string wrong = core::not_a_regular_file(path); !wrong.empty()) {
+    throw std::runtime_error(wrong + ": refused as a starting specimen");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw std::runtime_error(path + ": cannot open the starting specimen");

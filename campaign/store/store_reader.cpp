@@ -1,4 +1,5 @@
 #include "store/store_reader.hpp"
+#include "io/regular_file.hpp"
 
 #include <array>
 #include <chrono>
@@ -46,6 +47,9 @@ StoreReader::StoreReader(const std::string& path) : path_(path) {
                        " is left); run jamcampaign with its campaign again to repair it");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (const std::string wrong = core::not_a_regular_file(path); !wrong.empty()) {
+    throw StoreError(wrong + ": refused as a store");
   }
   if (H5Fis_hdf5(path.c_str()) <= 0) {
     throw StoreError(path + ": not an HDF5 file");

@@ -1,4 +1,5 @@
 #include "io/field_file.hpp"
+#include "io/regular_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -104,6 +105,9 @@ void FieldFileWriter::write(const std::string& path) const {
 }
 
 FieldFileReader::FieldFileReader(std::string path) : path_(std::move(path)) {
+  if (const std::string wrong = not_a_regular_file(path_); !wrong.empty()) {
+    throw std::runtime_error(wrong + ": refused as a state file");
+  }
   std::string bytes;
   {
     std::ifstream file(path_, std::ios::binary);

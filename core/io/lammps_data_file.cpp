@@ -1,4 +1,5 @@
 #include "io/lammps_data_file.hpp"
+#include "io/regular_file.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -79,6 +80,9 @@ class DataFileReader {
 };
 
 LammpsData DataFileReader::read() {
+  if (const std::string wrong = not_a_regular_file(path_); !wrong.empty()) {
+    throw std::runtime_error(wrong + ": refused as a LAMMPS data file");
+  }
   std::ifstream in(path_);
   if (!in) {
     throw std::runtime_error(path_ + ": cannot open LAMMPS data file");

@@ -1,4 +1,5 @@
 #include "io/packing_file.hpp"
+#include "io/regular_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -13,6 +14,9 @@ constexpr long kLargestPacking = 1'000'000'000;
 }  // namespace
 
 Packing read_packing_file(const std::string& path) {
+  if (const std::string wrong = not_a_regular_file(path); !wrong.empty()) {
+    throw std::runtime_error(wrong + ": refused as a packing file");
+  }
   std::ifstream in(path);
   if (!in) {
     throw std::runtime_error(path + ": cannot open packing file");

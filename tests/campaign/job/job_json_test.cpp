@@ -2,6 +2,7 @@
 // reported with the file and its JSON path.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -162,6 +163,40 @@ TEST(JobJson, ANumberTooLargeForADoubleIsNamedWithTheFileAndItsPlace) {
     const std::string what = e.what();
     EXPECT_NE(what.find(path.string() + ": line 2, column 33: the number 1e999"), std::string::npos)
         << what;
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(JobJson, AFileNestedTooDeepIsRefusedWithItsLineNotACrash) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("job_json_test_deep_" + std::to_string(::getpid()) + ".json");
+  // 100 000 levels: nlohmann's recursive parser would overflow the stack on them.
+  std::ofstream(path) << "{\"stages\": [\n"
+                      << std::string(100000, '[') << std::string(100000, ']') << "]}\n";
+  try {
+    jam::campaign::read_job_file(path.string());
+    FAIL() << "a file nested 100 000 deep was read";
+  } catch (const JobSpecError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ": line 2: arrays and objects nested "
+                                                         "more than 256 deep"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(JobJson, AFifoIsRefusedAtOnceNotOpened) {
+  const auto path =
+      std::filesystem::temp_directory_path() / ("job_json_test_fifo_" + std::to_string(::getpid()));
+  std::filesystem::remove(path);
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  // Opening a FIFO with no writer would block for ever: refused before any open.
+  try {
+    jam::campaign::read_job_file(path.string());
+    FAIL() << "a FIFO was read";
+  } catch (const JobSpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("a FIFO, not a regular file"), std::string::npos)
+        << e.what();
   }
   std::filesystem::remove(path);
 }

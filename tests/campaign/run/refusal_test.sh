@@ -63,6 +63,18 @@ sed 's/"seed": 7/"seed": 1e999/' tiny.json > overflow.json
 timeout 60 "$jamcampaign" overflow.json > overflow.log 2>&1; status=$?
 [ "$status" -eq 2 ] || fail "1e999 gave status $status, not 2"
 grep -q "overflow.json: line [0-9]*, column [0-9]*: the number 1e999" overflow.log || fail "1e999 without its place: $(cat overflow.log)"
+# A FIFO anywhere a file is read is refused at once (status 2), never opened: an open would
+# block with no writer, and a signal with it.
+jamjob="$(dirname "$jamcampaign")/jamjob"
+printf '{"stages": [{"insert": {"solid_fraction": 0.5, "side": 1e-3, "seed": 1}}]}' > job.json
+for command in "$jamcampaign --status fifo" "$jamcampaign tiny.json --dry-run --calibrate fifo" \
+               "$jamcampaign fifo --dry-run" "$jamjob job.json --start fifo --out out-start" \
+               "$jamjob job.json --checkpoint fifo --out out-checkpoint"; do
+  timeout -k 5 20 $command > fifo.log 2>&1; status=$?
+  [ "$status" -eq 2 ] || fail "'$command' gave status $status, not 2 (124: it hung): $(tail -2 fifo.log)"
+  grep -q "FIFO" fifo.log || fail "'$command' does not say it is a FIFO: $(tail -2 fifo.log)"
+done
+echo "ok: a FIFO given to --status, --calibrate, as the campaign, to jamjob --start and --checkpoint refused at once"
 # Store names: an empty one, a folder's (trailing '/'), a literal '~/', and a name too long for
 # its companion files are refused (status 2, nothing written); a one-character name runs.
 for bad in "" "folder/" "~/tiny.h5" "$(printf 'a%.0s' $(seq 1 240))"; do
