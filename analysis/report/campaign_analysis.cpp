@@ -362,15 +362,14 @@ void fit_jamming_answers(CampaignAnalysis& a) {
 
 // The critical state line, the envelopes, and the states against the loosest jammed line.
 void fit_campaign(CampaignAnalysis& a) {
-  compare_with_lines(a);
+  compare_with_lines(a);  // also picks the steady states (a.steady_states)
   std::vector<double> phi, pressure;
   std::vector<Eigen::Vector3d> principal;
-  for (const auto& s : a.critical_states) {
-    if (s.steady.status == SteadyStateStatus::steady && s.pressure > 0.0) {
-      phi.push_back(s.phi);
-      pressure.push_back(s.pressure);
-      principal.push_back(s.principal);
-    }
+  for (const std::size_t k : a.steady_states) {
+    const CriticalState& s = a.critical_states[k];
+    phi.push_back(s.phi);
+    pressure.push_back(s.pressure);
+    principal.push_back(s.principal);
   }
   if (phi.empty()) {
     a.missing.push_back(

@@ -1,7 +1,14 @@
 #include "run/progress.hpp"
 
+#include <signal.h>
+#include <sys/types.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <fstream>
+#include <iterator>
 
 namespace jam::campaign {
 
@@ -29,6 +36,36 @@ double seconds_left(double seconds_not_done, const std::vector<double>& job_seco
     longest_running = std::max(longest_running, job_seconds.at(r.job) - run);
   }
   return std::max(std::max(left, 0.0) / std::max(workers, 1), longest_running);
+}
+
+namespace {
+
+// Whether this host's process pid is gone or runs no jamcampaign (its command line names none:
+// the pid was reused); false for another host's master.
+bool gone_from_this_host(const Progress& p) {
+  char name[256] = {};
+  if (::gethostname(name, sizeof name - 1) != 0 || p.host != name || p.pid <= 0) {
+    return false;
+  }
+  if (p.pid == ::getpid() || (::kill(static_cast<pid_t>(p.pid), 0) != 0 && errno == ESRCH)) {
+    return true;
+  }
+  std::ifstream in("/proc/" + std::to_string(p.pid) + "/cmdline");
+  const std::string command((std::istreambuf_iterator<char>(in)), {});
+  return in && command.find("jamcampaign") == std::string::npos;
+}
+
+}  // namespace
+
+std::string master_state(const Progress& p, double now) {
+  if (!p.running) {
+    return "stopped";
+  }
+  if (gone_from_this_host(p)) {
+    return "killed";
+  }
+  // The master refreshes the snapshot at least every status interval while it runs.
+  return now - p.updated > 3.0 * p.status_seconds + 30.0 ? "silent" : "running";
 }
 
 double unix_seconds() {

@@ -54,6 +54,12 @@ Progress progress_from_json(const nlohmann::json& j);
 double seconds_left(double seconds_not_done, const std::vector<double>& job_seconds,
                     const std::vector<RunningJob>& running, double now, int workers);
 
+/// What a snapshot says of its master at now [s since 1970]: "stopped" (it ended before the
+/// campaign's end), "killed" (on this host, no jamcampaign runs with its pid, or the pid is this
+/// process's own), "silent" (no refresh for three status intervals and 30 s: another host's
+/// master probably killed) or "running".
+std::string master_state(const Progress& progress, double now);
+
 /// Seconds since 1970, now.
 double unix_seconds();
 /// "2026-12-17 14:03:12" in local time.

@@ -31,28 +31,6 @@ json number(double x) {
   return std::isfinite(x) ? json(x) : json(nullptr);
 }
 
-// Whether a process of this host with that pid is gone (false when it runs, or it may: another
-// host's, or no permission to ask).
-bool gone_from_this_host(const Progress& p) {
-  char name[256] = {};
-  if (::gethostname(name, sizeof name - 1) != 0 || p.host != name || p.pid <= 0) {
-    return false;
-  }
-  return ::kill(static_cast<pid_t>(p.pid), 0) != 0 && errno == ESRCH;
-}
-
-// The campaign's state from the master's snapshot.
-std::string state_of(const Progress& p, double now) {
-  if (!p.running) {
-    return "stopped";
-  }
-  if (gone_from_this_host(p)) {
-    return "killed";
-  }
-  // The master refreshes the snapshot at least every status interval while it runs.
-  return now - p.updated > 3.0 * p.status_seconds + 30.0 ? "silent" : "running";
-}
-
 // The live state of each running job, in the snapshot's order (none for a job whose worker has
 // not written one yet).
 std::vector<std::optional<LiveJob>> live_of(const std::string& store_path, const Progress& p) {
@@ -68,7 +46,7 @@ std::vector<std::optional<LiveJob>> live_of(const std::string& store_path, const
 
 json progress_status_json(const std::string& store_path, const Progress& p) {
   const double now = unix_seconds();
-  const std::string state = state_of(p, now);
+  const std::string state = master_state(p, now);
   json running = json::array();
   const auto live = live_of(store_path, p);
   for (std::size_t k = 0; k < p.running_list.size(); ++k) {
@@ -114,7 +92,7 @@ std::string live_text(const LiveJob& l, double updated) {
 void print_progress(std::ostream& out, const std::string& store_path, const Progress& p) {
   const double now = unix_seconds();
   const double age = now - p.updated;
-  const std::string state = state_of(p, now);
+  const std::string state = master_state(p, now);
   out << "store " << store_path << ": campaign " << p.campaign << " (hash " << p.hash << "), ";
   if (state == "stopped") {
     out << "stopped before its end (run the same command to resume)\n";
@@ -235,7 +213,7 @@ std::pair<int, bool> print_once(std::ostream& out, std::ostream& errors,
       } else {
         print_progress(out, store_path, progress);
       }
-      return {ExitStatus::complete, state_of(progress, unix_seconds()) == "running"};
+      return {ExitStatus::complete, master_state(progress, unix_seconds()) == "running"};
     } catch (const json::exception& e) {
       errors << "jamcampaign: --status: " << snapshot.string()
              << " is not a progress snapshot: " << e.what() << std::endl;

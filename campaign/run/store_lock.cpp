@@ -1,7 +1,6 @@
 #include "run/store_lock.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -18,47 +17,23 @@ namespace jam::campaign {
 
 namespace {
 
-// Whether this host's process pid runs a jamcampaign (its command line names one).
-bool jamcampaign_runs(long pid) {
-  if (pid <= 0 || pid == ::getpid() ||
-      (::kill(static_cast<pid_t>(pid), 0) != 0 && errno != EPERM)) {
-    return false;
-  }
-  std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline");
-  const std::string command((std::istreambuf_iterator<char>(in)), {});
-  return command.find("jamcampaign") != std::string::npos;
-}
-
 // Why the store's progress snapshot says another master runs; empty when it does not.
 std::string running_master(const std::string& store_path) {
   std::ifstream in(store_path + ".jobs/status.json");
   if (!in) {
     return "";
   }
-  nlohmann::json snapshot;
+  Progress p;
   try {
-    snapshot = nlohmann::json::parse(in);
-    if (!snapshot.at("running").get<bool>()) {
-      return "";
-    }
-    const std::string host = snapshot.at("host").get<std::string>();
-    const long pid = snapshot.at("pid").get<long>();
-    char here[256] = {};
-    ::gethostname(here, sizeof here - 1);
-    if (host == here) {
-      return jamcampaign_runs(pid) ? "its master, pid " + std::to_string(pid) + ", still runs" : "";
-    }
-    const double age = unix_seconds() - snapshot.at("updated").get<double>();
-    const double silent = 3.0 * snapshot.at("status_seconds").get<double>() + 30.0;
-    if (age < silent) {
-      return "its master on " + host + " (pid " + std::to_string(pid) + ") wrote its progress " +
-             std::to_string(static_cast<long>(age)) + " s ago; if that run was killed, run " +
-             "again after " + std::to_string(static_cast<long>(silent - age)) + " s";
-    }
+    p = progress_from_json(nlohmann::json::parse(in));
   } catch (const nlohmann::json::exception&) {
     return "";  // cut short or of an older jamcampaign: the lock file decides
   }
-  return "";
+  const double now = unix_seconds();
+  if (master_state(p, now) != "running") {
+    return "";
+  }
+  return "its master, pid " + std::to_string(p.pid) + " on " + p.host + ", still runs";
 }
 
 }  // namespace
@@ -79,7 +54,10 @@ StoreLock::StoreLock(const std::string& store_path)
     ::close(fd_);
     fd_ = -1;
     throw StoreBusy(store_path + ": another jamcampaign is running on this store (" + why +
-                    ", though " + path_ + " was free: it was removed or replaced)");
+                    ", though " + path_ +
+                    " was free: it was removed or replaced; a master on "
+                    "another host counts as running until its progress snapshot is three status "
+                    "intervals and 30 s old)");
   }
 }
 
