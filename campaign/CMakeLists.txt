@@ -1,5 +1,6 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
-# run/interrupts.cpp (signals to a stop request, no MPI) serves jamjob as well as the campaign.
+# run/interrupts.cpp (signals to a stop request, no MPI) and run/step_slice.cpp (steps between
+# looks at the clock) serve jamjob as well as the campaign.
 jam_library(job
   SOURCES
   job/json_fields.cpp
@@ -9,6 +10,7 @@ jam_library(job
   plan/content_hash.cpp
   plan/job_role.cpp
   run/interrupts.cpp
+  run/step_slice.cpp
   LINKS jam::core nlohmann_json::nlohmann_json)
 
 add_executable(jamjob job/jamjob.cpp)
@@ -39,6 +41,8 @@ jam_library(campaign
   run/store_lock.cpp
   run/store_path.cpp
   run/job_execution.cpp
+  run/startup_check.cpp
+  run/test_freeze.cpp
   run/scheduler.cpp
   run/schedule_forecast.cpp
   run/status_report.cpp

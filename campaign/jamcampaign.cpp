@@ -14,6 +14,7 @@
 #include "plan/plan_summary.hpp"
 #include "run/campaign_run.hpp"
 #include "run/interrupts.hpp"
+#include "run/startup_check.hpp"
 #include "run/status_report.hpp"
 #include "run/store_path.hpp"
 #include "version/build_info.hpp"
@@ -155,6 +156,11 @@ int main(int argc, char** argv) {
   // more; ROMIO has neither fault. Open MPI takes it when OMPIO is excluded; a user's choice of
   // OMPI_MCA_io stands, and other MPIs ignore the variable.
   ::setenv("OMPI_MCA_io", "^ompio", 0);
+  // A run that cannot start says why, with status 4: MPI would end with its own 1.
+  if (const std::string problem = jam::campaign::temporary_folder_problem(); !problem.empty()) {
+    std::cerr << "jamcampaign: cannot start: " << problem << std::endl;
+    return ExitStatus::error;
+  }
   // Rank 0 runs jobs on a second thread that never calls MPI: MPI from the main thread only.
   int threading = MPI_THREAD_SINGLE;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &threading);

@@ -114,6 +114,19 @@ done
 status=0
 wait "$step" || status=$?
 
+# Status 1 means complete with failed jobs; an MPI that could not start exits 1 too. Believe it
+# only when the store says it is complete.
+if [[ $status -eq 1 ]]; then
+  store_path=$store
+  if [[ -z $store_path ]]; then
+    store_path=$("$binary" "$campaign" --dry-run --format json 2>/dev/null |
+      sed -n 's/^ *"store": "\(.*\)",$/\1/p')
+  fi
+  if ! "$binary" --status "$store_path" --format json 2>/dev/null | grep -q '"state": "complete"'; then
+    log "status 1, but the store $store_path is not complete: the run did not start or stopped early"
+    status=4
+  fi
+fi
 case $status in
   0) log "campaign complete" ;;
   1) log "campaign complete, but some jobs failed (see the store)" ;;

@@ -18,6 +18,7 @@
 #include "protocol/job_runner.hpp"
 #include "protocol/job_state_file.hpp"
 #include "run/interrupts.hpp"
+#include "run/step_slice.hpp"
 #include "system/results_version.hpp"
 #include "version/build_info.hpp"
 
@@ -215,13 +216,17 @@ int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
     auto last_status = begin;
     std::size_t stages_reported = runner.result().outcomes.size();
     std::int64_t since_checkpoint = 0;
-    constexpr std::int64_t chunk = 1000;  // steps between looks at the clock and the signals
+    std::int64_t slice = jam::campaign::kFirstSlice;  // steps between looks at the clock
     bool finished = runner.finished();
     while (!finished) {
       const std::int64_t budget =
-          implicit_checkpoint ? chunk : std::min(chunk, o.checkpoint_every - since_checkpoint);
+          implicit_checkpoint ? slice : std::min(slice, o.checkpoint_every - since_checkpoint);
       const std::int64_t before = steps();
+      const auto slice_begin = std::chrono::steady_clock::now();
       finished = runner.run(budget);
+      slice = jam::campaign::next_slice(
+          slice, std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_begin)
+                     .count());
       since_checkpoint += steps() - before;
       for (; stages_reported < runner.result().outcomes.size(); ++stages_reported) {
         const auto& outcome = runner.result().outcomes[stages_reported];

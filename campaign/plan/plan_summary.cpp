@@ -237,6 +237,7 @@ nlohmann::json plan_summary_json(const CampaignPlan& plan, const PlanEstimate& e
           {"wall_hours", e.on_ranks.wall_seconds / 3600.0},
           {"wall_hours_by_ranks", by_ranks},
           {"useful_ranks", e.useful_ranks},
+          {"store", e.request.store_path},
           {"store_bytes", e.store_bytes},
           {"sbatch", e.sbatch},
           {"cost_model",

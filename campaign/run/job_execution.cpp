@@ -8,6 +8,8 @@
 #include "protocol/job_state_file.hpp"
 #include "run/atomic_file.hpp"
 #include "run/live_job.hpp"
+#include "run/step_slice.hpp"
+#include "run/test_freeze.hpp"
 
 namespace jam::campaign {
 
@@ -15,9 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// About 0.1 s of stepping at the measured throughput: the polling granularity.
-std::int64_t steps_per_slice(std::int64_t grains) {
-  return std::max<std::int64_t>(50, 2'000'000 / std::max<std::int64_t>(grains, 1));
+double seconds_since(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
 core::State source_specimen(const CampaignPlan& plan, const PlannedJob& job,
@@ -62,9 +63,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
   const PlannedJob& job = plan.jobs.at(index);
   const auto begin = Clock::now();
   double earlier_seconds = 0.0;  // of earlier runs, up to the checkpoint this one resumes
-  const auto wall_seconds = [&] {
-    return earlier_seconds + std::chrono::duration<double>(Clock::now() - begin).count();
-  };
+  const auto wall_seconds = [&] { return earlier_seconds + seconds_since(begin); };
   Execution execution;
   const std::filesystem::path checkpoint = files.checkpoint(job.hash);
   std::int64_t steps = 0;
@@ -87,13 +86,25 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
     } else {
       runner.emplace(job.job);
     }
-    const std::int64_t slice = steps_per_slice(job.grains);
+    std::int64_t slice = kFirstSlice;
     auto last_checkpoint = Clock::now();
     auto last_live = Clock::now();
     std::int64_t steps_at_live = runner->result().steps;
+    steps = steps_at_live;
+    const auto write_checkpoint = [&] {
+      job_file("checkpoint", [&] {
+        core::write_job_state_file(checkpoint.string(), saved(*runner, job));
+        files.write_earlier_wall_seconds(job.hash, wall_seconds());
+        return 0;
+      });
+      last_checkpoint = Clock::now();
+    };
+    auto slice_begin = Clock::now();
     while (!runner->run(slice)) {
+      const std::int64_t slice_steps = runner->result().steps - steps;
       steps = runner->result().steps;
-      const double since_live = std::chrono::duration<double>(Clock::now() - last_live).count();
+      slice = next_slice(slice, seconds_since(slice_begin));
+      const double since_live = seconds_since(last_live);
       if (since_live >= control.live_seconds) {
         const double rate = static_cast<double>(steps - steps_at_live) / since_live;
         job_file("live state", [&] {
@@ -106,16 +117,15 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
         last_live = Clock::now();
         steps_at_live = steps;
       }
-      const bool stop = control.stop_requested && control.stop_requested();
-      if (stop || std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >=
-                      control.checkpoint_seconds) {
-        job_file("checkpoint", [&] {
-          core::write_job_state_file(checkpoint.string(), saved(*runner, job));
-          files.write_earlier_wall_seconds(job.hash, wall_seconds());
-          return 0;
-        });
-        last_checkpoint = Clock::now();
+      if (test_freeze_due(slice_steps)) {
+        write_checkpoint();
+        freeze_for_test();
       }
+      const bool stop = control.stop_requested && control.stop_requested();
+      if (stop || seconds_since(last_checkpoint) >= control.checkpoint_seconds) {
+        write_checkpoint();
+      }
+      slice_begin = Clock::now();
       if (stop) {
         std::filesystem::remove(files.live(job.hash));
         execution.end = ExecutionEnd::interrupted;

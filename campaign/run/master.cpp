@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "plan/cost_estimate.hpp"
 #include "plan/plan_summary.hpp"
 #include "protocol/job_state_file.hpp"
 #include "run/atomic_file.hpp"
 #include "run/set_aside.hpp"
+#include "store/store_reader.hpp"
 
 namespace jam::campaign {
 
@@ -49,8 +51,32 @@ void set_aside_store(const std::string& path, const std::string& why) {
             << ", rebuilding the store from " << path << ".jobs/" << std::endl;
 }
 
-// Opens the store, rebuilding a damaged one.
+// Why the data of a store's done jobs do not read back (a checksum that fails, a dataset cut
+// short), if they do not. A file that does not open as a store is left to Store, which refuses
+// what is not a store of this campaign.
+std::optional<std::string> unreadable_data(const std::string& path) {
+  if (!std::filesystem::exists(path)) {
+    return std::nullopt;
+  }
+  std::optional<StoreReader> reader;
+  try {
+    reader.emplace(path);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  try {
+    reader->verify();
+  } catch (const std::exception& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+// Opens the store, rebuilding a damaged one: one cut short, or one whose data do not read back.
 Store open_store(const CampaignPlan& plan, const std::string& path) {
+  if (const std::optional<std::string> why = unreadable_data(path)) {
+    set_aside_store(path, *why);
+  }
   try {
     return Store(path, plan);
   } catch (const StoreDamaged& e) {

@@ -227,6 +227,7 @@ std::pair<int, bool> print_once(std::ostream& out, std::ostream& errors,
   }
   try {
     const StoreReader store(store_path);
+    store.verify();  // a store whose data fail their checksums is not complete
     if (request.json) {
       out << store_status_json(store).dump(request.watch ? -1 : 1) << std::endl;
     } else {

@@ -188,4 +188,23 @@ core::State StoreReader::specimen(const StoredJob& job, const std::string& name)
   return state;
 }
 
+void StoreReader::verify() const {
+  for (const StoredJob& job : jobs_) {
+    if (job.status != JobStatus::done) {
+      continue;
+    }
+    try {
+      rows(job);
+      outcomes(job);
+      description(job);
+      for (const std::string& name : specimen_names(job)) {
+        specimen(job, name);
+      }
+    } catch (const std::exception& e) {
+      throw StoreError(path_ + ": job " + std::to_string(job.index) + " (" + job.set + " " +
+                       std::to_string(job.set_index) + ") does not read back: " + e.what());
+    }
+  }
+}
+
 }  // namespace jam::campaign

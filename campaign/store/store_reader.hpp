@@ -62,6 +62,9 @@ class StoreReader {
   std::vector<std::string> specimen_names(const StoredJob& job) const;
   /// A saved specimen, complete (restores bit for bit).
   core::State specimen(const StoredJob& job, const std::string& name) const;
+  /// Reads everything every done job wrote (rows, outcomes, description, specimens), so that
+  /// HDF5 checks each checksummed dataset; throws StoreError naming the job and what failed.
+  void verify() const;
 
  private:
   std::string group_of(const StoredJob& job) const;

@@ -4,7 +4,10 @@
 #  2. SIGINT and SIGTERM end a run with status 3 (every running job checkpointed) with one
 #     rank, and through jamcampaign-mpirun with two; the same command completes it;
 #  3. a store of another campaign is refused with status 2, a message, no MPI_Abort banner and
-#     nothing written beside it.
+#     nothing written beside it;
+#  4. a run that cannot start (MPI's session folder, TMPDIR, not a writable folder) ends with
+#     status 4 and says why, for --status and --dry-run too: not MPI's 1, "complete with failed
+#     jobs", which the sbatch script would take for the end of the campaign.
 # Usage: exit_status_test.sh BIN_FOLDER CAMPAIGN.json
 source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 expect() {  # expect STATUS COMMAND...: runs it (60 s at most) into out.log
@@ -31,18 +34,19 @@ expect 2 mpirun -n 2 "$bin/jamcampaign" --no-such-option
 [ -e "$(basename "$campaign" .json).h5" ] && fail "a usage error wrote a store"
 echo "ok: usage errors end with status 2 in every binary, printed once under mpirun"
 
-# interrupt SIGNAL NAME COMMAND...: starts the run, signals it once a job is under way, expects 3.
+# interrupt SIGNAL NAME COMMAND...: starts the run, signals it while a job is under way (a process
+# of the run stopped inside it by the freeze hook, then continued), expects 3.
 interrupt() {
-  local signal=$1 name=$2 leader status
+  local signal=$1 name=$2 status
   shift 2
   # Job control on: a background job of a script would otherwise ignore SIGINT from its start
   # (and a shell script, the wrapper, could not trap it), unlike a command run from a terminal.
   set -m
-  "$@" "$campaign" --store "$name.h5" --checkpoint-seconds 0.1 > "$name.log" 2>&1 &
-  leader=$!
+  freeze_after 200 "$name.frozen" "$@" "$campaign" --store "$name.h5" > "$name.log" 2>&1
   set +m
-  wait_for_checkpoint "$name.h5"
+  wait_for_freeze "$name.frozen" || fail "SIG$signal to $*: the run ended before a job was under way"
   kill "-$signal" "$leader"
+  continue_run
   wait "$leader"; status=$?
   [ "$status" -eq 3 ] || fail "SIG$signal to $* gave status $status, not 3: $(tail -5 "$name.log")"
   grep -q "\[interrupted\]" "$name.log" || fail "SIG$signal to $*: no job checkpointed"
@@ -66,3 +70,12 @@ for beside in other.h5.lock other.h5.jobs other.h5.writing; do
   [ -e "$beside" ] && fail "a refusal left $beside"
 done
 echo "ok: another campaign's store refused with status 2, no MPI_Abort, nothing beside it"
+
+for tmpdir in /etc/hostname /nonexistent; do
+  for request in "--version" "--status nowhere.h5" "$campaign --dry-run" "$campaign --store t.h5"; do
+    TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" $request
+    grep -q "cannot start: TMPDIR=$tmpdir is not a folder" out.log || fail "TMPDIR=$tmpdir $request: $(cat out.log)"
+  done
+done
+[ -e t.h5 ] && fail "a run that could not start wrote a store"
+echo "ok: a run that cannot start (TMPDIR not a folder) ends with status 4 and says why"

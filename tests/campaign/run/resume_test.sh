@@ -1,8 +1,9 @@
 #!/bin/bash
 # The campaign engine's promises, on the tiny campaign:
 #  1. 1, 2 and 3 ranks write the same numbers, bit for bit (rank 0 runs jobs too);
-#  2. SIGKILL of the whole run at random moments, then the same command, until it completes,
-#     gives the same numbers as an uninterrupted run;
+#  2. SIGKILL of the whole run, at random moments and inside jobs (a rank stopped there by the
+#     freeze hook), then the same command, until it completes, gives the same numbers as an
+#     uninterrupted run;
 #  3. SIGUSR1 makes every rank checkpoint and exit with status 3; the same command finishes it;
 #  4. a store of another campaign is refused (status 2), and a damaged store is rebuilt.
 # Usage: resume_test.sh BIN_FOLDER CAMPAIGN.json
@@ -30,45 +31,47 @@ mpi 3 "$jamcampaign" "$campaign" --store three-ranks.h5 > three-ranks.log 2>&1 |
 grep -q "on rank 0:" reference.log || fail "rank 0 ran no job on 2 ranks"
 echo "ok: 1 rank = 2 ranks = 3 ranks, rank 0 running jobs beside the master"
 
-# SIGKILL at random moments (the run's own process group: mpirun and every rank).
-kills=0 mid_job=0
-for attempt in $(seq 1 40); do
+# SIGKILL at random moments (the run's own session: mpirun and every rank), without a count of
+# where they land: some before a job, some in a write of the store or of a checkpoint.
+for attempt in $(seq 1 6); do
   setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store killed.h5 \
     --checkpoint-seconds 0.05 >> killed.log 2>&1 &
   leader=$!
-  # A random moment once the master has accepted the store (start-up is slow on a loaded
-  # machine, and a kill before it proves nothing).
-  for wait in $(seq 1 200); do
-    [ -e killed.h5.jobs ] || ! kill -0 "$leader" 2>/dev/null && break
-    sleep 0.05
-  done
   sleep "0.$((RANDOM % 9 + 1))"
-  if kill -0 "$leader" 2>/dev/null; then
+  kill -0 "$leader" 2>/dev/null || break
+  kill_session "$leader"
+done
+# SIGKILL inside a job, at an event: each run goes until one of its ranks, after a random number
+# of steps, stops inside a job with its checkpoint written (the freeze hook), then the whole run
+# is killed; the same command again, until it completes.
+kills=0 mid_job=0
+for attempt in $(seq 1 15); do
+  freeze_after $((RANDOM % 4000 + 500)) frozen.pid setsid mpirun -n 2 --oversubscribe \
+    "$jamcampaign" "$campaign" --store killed.h5 --checkpoint-seconds 1000 >> killed.log 2>&1
+  if wait_for_freeze frozen.pid; then
+    compgen -G "killed.h5.jobs/*.jobstate" > /dev/null && mid_job=$((mid_job + 1))
     kill_session "$leader"
     kills=$((kills + 1))
-    # A checkpoint left behind means the next run resumes that job mid-stage.
-    if compgen -G "killed.h5.jobs/*.jobstate" > /dev/null; then
-      mid_job=$((mid_job + 1))
-    fi
   else
     wait "$leader"; status=$?
     [ "$status" -eq 0 ] || fail "a resumed run ended with status $status: $(tail -5 killed.log)"
     break
   fi
 done
-[ "$kills" -ge 2 ] || fail "only $kills kills landed; the test proves nothing"
-[ "$mid_job" -ge 1 ] || fail "no kill landed inside a job; the test proves nothing"
+[ "$kills" -ge 2 ] || fail "only $kills kills landed; the campaign is too short for the test"
+[ "$mid_job" -eq "$kills" ] || fail "$((kills - mid_job)) of $kills kills found no checkpoint of the stopped job"
 "$jamcampaign" "$campaign" --store killed.h5 > after-kills.log 2>&1 || fail "final resume: $(grep -v "^ " after-kills.log | tail -5)"
+grep -q "(resumed)" killed.log after-kills.log || fail "no job resumed from its checkpoint"
 "$digest" killed.h5 | diff reference.digest - || fail "killed and resumed differs from the reference"
-echo "ok: $kills SIGKILLs ($mid_job inside a job, resumed from its checkpoint), same numbers"
+echo "ok: 6 SIGKILLs at random moments and $kills inside a job (each resumed from its checkpoint), same numbers"
 
 # SIGUSR1: checkpoint and exit 3, then resume.
-setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store signalled.h5 \
-  --checkpoint-seconds 0.1 > signalled.log 2>&1 &
-leader=$!
-# Signal once a job is under way (it has written a checkpoint).
-wait_for_checkpoint "signalled.h5"
+# Signalled while a job is under way: a rank stopped inside it (the freeze hook), then continued.
+freeze_after 200 frozen.pid setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" \
+  --store signalled.h5 > signalled.log 2>&1
+wait_for_freeze frozen.pid || fail "the run ended before a job was under way: $(tail -5 signalled.log)"
 kill -USR1 "$leader"
+continue_run
 wait "$leader"; status=$?
 [ "$status" -eq 3 ] || fail "SIGUSR1 gave status $status, not 3: $(tail -5 signalled.log)"
 grep -q "\[interrupted\]" signalled.log || fail "no job was interrupted by SIGUSR1"
@@ -91,10 +94,12 @@ cmp -s reference.h5 other.h5 || fail "the store was modified on the second refus
 echo "ok: another campaign's store refused, twice, untouched"
 
 # A second run on a store in use stops (status 4) and leaves the first alone.
-"$jamcampaign" "$campaign" --store busy.h5 > busy.log 2>&1 &
-first=$!
-for wait in $(seq 1 100); do [ -e busy.h5 ] && break; sleep 0.05; done
+# The first run is held inside a job (the freeze hook) while the second tries, then continued.
+freeze_after 200 busy.pid "$jamcampaign" "$campaign" --store busy.h5 > busy.log 2>&1
+first=$leader
+wait_for_freeze busy.pid || fail "the first run ended before a job was under way"
 "$jamcampaign" "$campaign" --store busy.h5 > busy-second.log 2>&1; status=$?
+continue_run
 [ "$status" -eq 4 ] || fail "a second run on a busy store gave status $status, not 4"
 grep -q "another jamcampaign is running" busy-second.log || fail "no message about the busy store"
 wait "$first" || fail "the first run failed after a second one was refused"
@@ -102,13 +107,11 @@ wait "$first" || fail "the first run failed after a second one was refused"
 echo "ok: a second run on a store in use is refused"
 
 # A damaged store (cut short) is set aside and rebuilt from the job files of an interrupted run.
-setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store damaged.h5 > damaged.log 2>&1 &
-leader=$!
-sleep 1.5
+freeze_after 1500 frozen.pid setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" \
+  --store damaged.h5 > damaged.log 2>&1
+wait_for_freeze frozen.pid || fail "the run ended before a job was under way"
 kill_session "$leader"
-if [ -e damaged.h5 ]; then
-  truncate -s 1000 damaged.h5
-fi
+truncate -s 1000 damaged.h5
 mpi 2 "$jamcampaign" "$campaign" --store damaged.h5 >> damaged.log 2>&1 || fail "rebuild of a damaged store: $(tail -5 damaged.log)"
 "$digest" damaged.h5 | diff reference.digest - || fail "rebuilt store differs"
 echo "ok: damaged store rebuilt to the same numbers"
