@@ -2,8 +2,8 @@
 # Usage: bench/sigterm-latency.sh GRAINS...
 # How long a running job takes to honour SIGTERM, whatever its size: for each GRAINS (about that
 # many grains in one specimen), runs a one-job campaign on one rank until its job is relaxing,
-# sends SIGTERM and prints the seconds until jamcampaign exited (status 3 expected), the
-# checkpoint's size and the slice the job was stepping in. Needs a build (scripts/test).
+# sends SIGTERM and prints the seconds until jamcampaign exited (status 3 expected) and the
+# checkpoint's size. Needs a build (scripts/test).
 set -uo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 jamcampaign=$top/build/bin/jamcampaign

@@ -119,11 +119,12 @@ wait "$step" || status=$?
 if [[ $status -eq 1 ]]; then
   store_path=$store
   if [[ -z $store_path ]]; then
-    store_path=$("$binary" "$campaign" --dry-run --format json 2>/dev/null |
-      sed -n 's/^ *"store": "\(.*\)",$/\1/p')
+    plan=$("$binary" "$campaign" --dry-run --format json 2>/dev/null) || plan=""
+    store_path=$(sed -n 's/^ *"store": "\(.*\)",$/\1/p' <<<"$plan")
   fi
-  if ! "$binary" --status "$store_path" --format json 2>/dev/null | grep -q '"state": "complete"'; then
-    log "status 1, but the store $store_path is not complete: the run did not start or stopped early"
+  state=$("$binary" --status "$store_path" --format json 2>/dev/null) || state=""
+  if ! grep -q '"state": "complete"' <<<"$state"; then
+    log "status 1, but the store ${store_path:-(unknown)} is not complete: the run did not start or stopped early"
     status=4
   fi
 fi

@@ -225,8 +225,8 @@ int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
       const auto slice_begin = std::chrono::steady_clock::now();
       finished = runner.run(budget);
       slice = jam::campaign::next_slice(
-          slice, std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_begin)
-                     .count());
+          std::max<std::int64_t>(1, steps() - before),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - slice_begin).count());
       since_checkpoint += steps() - before;
       for (; stages_reported < runner.result().outcomes.size(); ++stages_reported) {
         const auto& outcome = runner.result().outcomes[stages_reported];

@@ -117,11 +117,14 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
         last_live = Clock::now();
         steps_at_live = steps;
       }
-      if (test_freeze_due(slice_steps)) {
+      count_steps_for_test(slice_steps);
+      const auto stop_wanted = [&] { return control.stop_requested && control.stop_requested(); };
+      bool stop = stop_wanted();
+      if (!stop && test_freeze_due()) {
         write_checkpoint();
         freeze_for_test();
+        stop = stop_wanted();  // a signal sent while stopped is handled on continuing
       }
-      const bool stop = control.stop_requested && control.stop_requested();
       if (stop || seconds_since(last_checkpoint) >= control.checkpoint_seconds) {
         write_checkpoint();
       }
@@ -134,6 +137,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
         return execution;
       }
     }
+    count_steps_for_test(runner->result().steps - steps);  // the job's last slice
     const core::JobResult& result = runner->result();
     execution.steps = result.steps;
     if (!result.outcomes.empty()) {

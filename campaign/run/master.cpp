@@ -51,17 +51,21 @@ void set_aside_store(const std::string& path, const std::string& why) {
             << ", rebuilding the store from " << path << ".jobs/" << std::endl;
 }
 
-// Why the data of a store's done jobs do not read back (a checksum that fails, a dataset cut
-// short), if they do not. A file that does not open as a store is left to Store, which refuses
-// what is not a store of this campaign.
-std::optional<std::string> unreadable_data(const std::string& path) {
-  if (!std::filesystem::exists(path)) {
+// Why the data of the done jobs of this campaign's store do not read back (a checksum that
+// fails, a dataset cut short), if they do not. Anything else is left to Store: a file that does
+// not open as a store, another campaign's store (refused and left as it is), a store a killed run
+// was writing (its write marker says so).
+std::optional<std::string> unreadable_data(const CampaignPlan& plan, const std::string& path) {
+  if (!std::filesystem::exists(path) || std::filesystem::exists(write_marker(path))) {
     return std::nullopt;
   }
   std::optional<StoreReader> reader;
   try {
     reader.emplace(path);
   } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (reader->campaign_hash() != plan.hash) {
     return std::nullopt;
   }
   try {
@@ -74,7 +78,7 @@ std::optional<std::string> unreadable_data(const std::string& path) {
 
 // Opens the store, rebuilding a damaged one: one cut short, or one whose data do not read back.
 Store open_store(const CampaignPlan& plan, const std::string& path) {
-  if (const std::optional<std::string> why = unreadable_data(path)) {
+  if (const std::optional<std::string> why = unreadable_data(plan, path)) {
     set_aside_store(path, *why);
   }
   try {

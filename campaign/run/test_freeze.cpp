@@ -1,9 +1,11 @@
 #include "run/test_freeze.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -27,24 +29,34 @@ std::int64_t freeze_after_steps() {
 }
 
 std::atomic<std::int64_t> steps_run{0};
-std::atomic<bool> frozen{false};
+std::atomic<bool> claimed{false};
 
 }  // namespace
 
-bool test_freeze_due(std::int64_t slice_steps) {
+void count_steps_for_test(std::int64_t steps) {
+  steps_run.fetch_add(steps);
+}
+
+bool test_freeze_due() {
   const std::int64_t limit = freeze_after_steps();
-  if (limit < 0) {
+  const char* marker = std::getenv("JAMCAMPAIGN_TEST_FREEZE_MARKER");
+  if (limit < 0 || marker == nullptr || steps_run.load() < limit || claimed.exchange(true)) {
     return false;
   }
-  return steps_run.fetch_add(slice_steps) + slice_steps >= limit && !frozen.exchange(true);
+  // The first process of the run to create the claim freezes; the others never do.
+  const int claim = ::open((std::string(marker) + ".claim").c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  if (claim < 0) {
+    return false;
+  }
+  ::close(claim);
+  return true;
 }
 
 void freeze_for_test() {
-  if (const char* marker = std::getenv("JAMCAMPAIGN_TEST_FREEZE_MARKER")) {
-    const std::string partial = std::string(marker) + ".partial";
-    std::ofstream(partial) << ::getpid() << "\n";
-    std::rename(partial.c_str(), marker);  // whole or absent, for a test polling it
-  }
+  const std::string marker = std::getenv("JAMCAMPAIGN_TEST_FREEZE_MARKER");
+  const std::string partial = marker + ".partial";
+  std::ofstream(partial) << ::getpid() << "\n";
+  std::rename(partial.c_str(), marker.c_str());  // whole or absent, for a test polling it
   std::raise(SIGSTOP);
 }
 

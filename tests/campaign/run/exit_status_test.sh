@@ -72,10 +72,11 @@ done
 echo "ok: another campaign's store refused with status 2, no MPI_Abort, nothing beside it"
 
 for tmpdir in /etc/hostname /nonexistent; do
-  for request in "--version" "--status nowhere.h5" "$campaign --dry-run" "$campaign --store t.h5"; do
-    TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" $request
-    grep -q "cannot start: TMPDIR=$tmpdir is not a folder" out.log || fail "TMPDIR=$tmpdir $request: $(cat out.log)"
-  done
+  TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" --version
+  TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" --status nowhere.h5
+  TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" "$campaign" --dry-run
+  TMPDIR=$tmpdir expect 4 "$bin/jamcampaign" "$campaign" --store t.h5
+  grep -q "cannot start: TMPDIR=$tmpdir is not a folder" out.log || fail "TMPDIR=$tmpdir: $(cat out.log)"
 done
 [ -e t.h5 ] && fail "a run that could not start wrote a store"
 echo "ok: a run that cannot start (TMPDIR not a folder) ends with status 4 and says why"

@@ -6,11 +6,11 @@
 # moment of the clock:
 #   freeze_after STEPS MARKER COMMAND... runs COMMAND in the background ($leader its pid) with the
 #     hook set: the first of its processes to have run STEPS steps stops inside a job, its
-#     checkpoint written, and writes its pid into MARKER;
+#     checkpoint written, and writes its pid into MARKER (once per run: MARKER.claim);
 #   wait_for_freeze MARKER: until MARKER names a stopped process ($frozen, true) or the run has
 #     ended ($frozen empty, false). Polled, with no limit of time: a loaded machine only waits.
-#   continue_run: continues every process of the run (mpirun stops a job's other ranks when one
-#     stops), so that a signal sent meanwhile is handled.
+#   continue_run: continues every process of the run (Open MPI 4.1's mpirun stops a job's other
+#     ranks when one stops, as seen here), so that a signal sent meanwhile is handled.
 set -u
 bin=$(realpath "$1") campaign=$(realpath "$2")
 jamcampaign=$bin/jamcampaign digest=$bin/store_digest
@@ -29,7 +29,7 @@ wait_for_checkpoint() {
 freeze_after() {
   local steps=$1 marker=$2
   shift 2
-  rm -f "$marker"
+  rm -f "$marker" "$marker.claim"
   JAMCAMPAIGN_TEST_FREEZE_AFTER_STEPS=$steps JAMCAMPAIGN_TEST_FREEZE_MARKER=$(realpath -m "$marker") "$@" &
   leader=$!
 }
