@@ -1,11 +1,11 @@
 #include "store/store_reader.hpp"
 #include "io/regular_file.hpp"
 
-#include <array>
 #include <chrono>
 #include <filesystem>
 #include <map>
 #include <thread>
+#include <utility>
 
 #include "store/hdf5_fields.hpp"
 #include "store/row_datasets.hpp"
@@ -168,10 +168,18 @@ std::vector<std::string> StoreReader::specimen_names(const StoredJob& job) const
   H5G_info_t info{};
   H5Gget_info(specimens.get(), &info);
   for (hsize_t k = 0; k < info.nlinks; ++k) {
-    std::array<char, 256> name{};
+    // The name's length first, so that a name of any length reads whole.
+    const ssize_t length = H5Lget_name_by_idx(specimens.get(), ".", H5_INDEX_NAME, H5_ITER_INC,
+                                              k, nullptr, 0, H5P_DEFAULT);
+    if (length < 0) {
+      throw StoreError(path_ + ":" + group + ": cannot read the name of specimen " +
+                       std::to_string(k));
+    }
+    std::string name(static_cast<std::size_t>(length) + 1, '\0');
     H5Lget_name_by_idx(specimens.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name.data(),
                        name.size(), H5P_DEFAULT);
-    names.emplace_back(name.data());
+    name.resize(static_cast<std::size_t>(length));
+    names.push_back(std::move(name));
   }
   return names;
 }

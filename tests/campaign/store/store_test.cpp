@@ -97,6 +97,19 @@ TEST_F(StoreTest, DoneJobRoundTripsRowsAndSpecimenExactly) {
   EXPECT_EQ(reader.description(job), plan_->jobs[2].description);
 }
 
+TEST_F(StoreTest, ASpecimenNameOfAnyLengthReadsBackWholeAndTheStoreVerifies) {
+  core::JobResult result = *result_;
+  const std::string long_name(300, 'd');  // longer than any fixed buffer a reader might use
+  result.specimens.front().name = long_name;
+  {
+    Store store(path_, *plan_);
+    store.write_done(plan_->jobs[2], result, {JobStatus::done, 1, 0.5, result.steps, ""});
+  }
+  const StoreReader reader(path_);
+  EXPECT_EQ(reader.specimen_names(reader.jobs()[2]), std::vector<std::string>{long_name});
+  EXPECT_NO_THROW(reader.verify());
+}
+
 TEST_F(StoreTest, SpecimenIsAnH5mdParticlesGroup) {
   {
     Store store(path_, *plan_);
