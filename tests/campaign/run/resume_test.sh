@@ -32,15 +32,18 @@ grep -q "on rank 0:" reference.log || fail "rank 0 ran no job on 2 ranks"
 echo "ok: 1 rank = 2 ranks = 3 ranks, rank 0 running jobs beside the master"
 
 # SIGKILL at random moments (the run's own session: mpirun and every rank), without a count of
-# where they land: some before a job, some in a write of the store or of a checkpoint.
+# where they land: some before a job, some in a write of the store or of a checkpoint. A store of
+# its own, so that a quick machine finishing it here leaves the kills at an event below theirs.
 for attempt in $(seq 1 6); do
-  setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store killed.h5 \
-    --checkpoint-seconds 0.05 >> killed.log 2>&1 &
+  setsid mpirun -n 2 --oversubscribe "$jamcampaign" "$campaign" --store random.h5 \
+    --checkpoint-seconds 0.05 >> random.log 2>&1 &
   leader=$!
   sleep "0.$((RANDOM % 9 + 1))"
   kill -0 "$leader" 2>/dev/null || break
   kill_session "$leader"
 done
+"$jamcampaign" "$campaign" --store random.h5 >> random.log 2>&1 || fail "resume after random kills: $(tail -5 random.log)"
+"$digest" random.h5 | diff reference.digest - || fail "killed at random moments and resumed differs from the reference"
 # SIGKILL inside a job, at an event: each run goes until one of its ranks, after a random number
 # of steps, stops inside a job with its checkpoint written (the freeze hook), then the whole run
 # is killed; the same command again, until it completes.
@@ -63,7 +66,7 @@ done
 "$jamcampaign" "$campaign" --store killed.h5 > after-kills.log 2>&1 || fail "final resume: $(grep -v "^ " after-kills.log | tail -5)"
 grep -q "(resumed)" killed.log after-kills.log || fail "no job resumed from its checkpoint"
 "$digest" killed.h5 | diff reference.digest - || fail "killed and resumed differs from the reference"
-echo "ok: 6 SIGKILLs at random moments and $kills inside a job (each resumed from its checkpoint), same numbers"
+echo "ok: SIGKILLs at random moments, and $kills inside a job (each resumed from its checkpoint), same numbers"
 
 # SIGUSR1: checkpoint and exit 3, then resume.
 # Signalled while a job is under way: a rank stopped inside it (the freeze hook), then continued.
