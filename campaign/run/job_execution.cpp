@@ -52,6 +52,31 @@ auto job_file(const std::string& what, Io&& io) {
   }
 }
 
+// Starts the job's runner: from its checkpoint (then resumed, with the wall time of its earlier
+// runs [s]), from the result of the job it starts from, or from its first stage.
+void start_runner(const CampaignPlan& plan, const PlannedJob& job, const JobFiles& files,
+                  std::optional<core::JobRunner>& runner, Execution& execution,
+                  double& earlier_seconds) {
+  const std::filesystem::path checkpoint = files.checkpoint(job.hash);
+  std::optional<core::JobState> resumed;
+  if (std::filesystem::exists(checkpoint)) {
+    resumed = job_file("checkpoint", [&] {
+      return files.read_job_state(checkpoint, job.hash,
+                                  "job " + std::to_string(job.index) + " restarts from its start");
+    });
+  }
+  if (resumed) {
+    runner.emplace(job.job, *resumed);
+    execution.resumed = true;
+    earlier_seconds = files.earlier_wall_seconds(job.hash);
+  } else if (job.source) {
+    runner.emplace(
+        job.job, job_file("starting specimen", [&] { return source_specimen(plan, job, files); }));
+  } else {
+    runner.emplace(job.job);
+  }
+}
+
 }  // namespace
 
 double live_seconds(double status_seconds) {
@@ -69,23 +94,7 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
   std::int64_t steps = 0;
   try {
     std::optional<core::JobRunner> runner;
-    std::optional<core::JobState> resumed;
-    if (std::filesystem::exists(checkpoint)) {
-      resumed = job_file("checkpoint", [&] {
-        return files.read_job_state(
-            checkpoint, job.hash, "job " + std::to_string(job.index) + " restarts from its start");
-      });
-    }
-    if (resumed) {
-      runner.emplace(job.job, *resumed);
-      execution.resumed = true;
-      earlier_seconds = files.earlier_wall_seconds(job.hash);
-    } else if (job.source) {
-      runner.emplace(job.job, job_file("starting specimen",
-                                       [&] { return source_specimen(plan, job, files); }));
-    } else {
-      runner.emplace(job.job);
-    }
+    start_runner(plan, job, files, runner, execution, earlier_seconds);
     std::int64_t slice = kFirstSlice;
     auto last_checkpoint = Clock::now();
     auto last_live = Clock::now();

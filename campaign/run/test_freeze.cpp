@@ -44,7 +44,8 @@ bool test_freeze_due() {
     return false;
   }
   // The first process of the run to create the claim freezes; the others never do.
-  const int claim = ::open((std::string(marker) + ".claim").c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+  const int claim =
+      ::open((std::string(marker) + ".claim").c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
   if (claim < 0) {
     return false;
   }

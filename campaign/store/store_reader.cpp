@@ -169,8 +169,8 @@ std::vector<std::string> StoreReader::specimen_names(const StoredJob& job) const
   H5Gget_info(specimens.get(), &info);
   for (hsize_t k = 0; k < info.nlinks; ++k) {
     // The name's length first, so that a name of any length reads whole.
-    const ssize_t length = H5Lget_name_by_idx(specimens.get(), ".", H5_INDEX_NAME, H5_ITER_INC,
-                                              k, nullptr, 0, H5P_DEFAULT);
+    const ssize_t length = H5Lget_name_by_idx(specimens.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k,
+                                              nullptr, 0, H5P_DEFAULT);
     if (length < 0) {
       throw StoreError(path_ + ":" + group + ": cannot read the name of specimen " +
                        std::to_string(k));
