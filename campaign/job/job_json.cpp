@@ -3,8 +3,11 @@
 #include "job/json_fields.hpp"
 #include "job/json_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "integrate/time_step.hpp"
 
 namespace jam::campaign {
 
@@ -132,6 +135,14 @@ core::ShearStage parse_shear(Fields f) {
                                              std::to_string(s.maximum_axial_strain) + ")");
   }
   s.window = f.number("window", s.window, positive, "a positive strain window");
+  if (s.window > s.maximum_axial_strain) {
+    // The stationarity window could never fit: every such shear would end unsteady.
+    f.fail(f.at(f.has("window") ? "window" : "maximum_axial_strain"),
+           "a strain window no longer than maximum_axial_strain (window " +
+               std::to_string(s.window) + ", maximum_axial_strain " +
+               std::to_string(s.maximum_axial_strain) + "): the critical state is judged over " +
+               "the last window of the shear");
+  }
   s.tolerance = f.number("tolerance", s.tolerance, positive, "a positive relative tolerance");
   s.liquefied_pressure = f.number("liquefied_pressure", s.liquefied_pressure, positive,
                                   "a positive p/E below which the specimen counts as liquefied");
@@ -212,6 +223,55 @@ void parse_settings(Fields& top, core::Job& job) {
   recording.finish();
 }
 
+// Quasi-static loading strains the cell by far less than this per time step (the paper's 1/s
+// at the default material and step: 1.5e-7; the quick campaign's 100/s: 1.5e-5).
+constexpr double kLargestStrainPerStep = 1e-3;
+
+// The largest time step the job can take [s]: its fixed step, or the safety factor times the
+// frictionless stable limit of two grains of material.diameter (contacts only lower it).
+double largest_time_step(const core::Job& job) {
+  if (job.options.time_step > 0.0) {
+    return job.options.time_step;
+  }
+  const core::Material& m = job.material;
+  return job.options.safety_factor *
+         core::pair_critical_time_step(m, m.grain_mass(m.diameter), 0.5 * m.diameter, false);
+}
+
+// Refuses a loading stage whose largest strain rate component [1/s] would strain the cell by
+// more than kLargestStrainPerStep in one step: with a soft material (a tiny young_modulus) or a
+// huge rate the specimen would otherwise fail later with an unrelated cause.
+void check_strain_per_step(const Fields& top, const std::string& rate_at, double largest_rate,
+                           const core::Job& job) {
+  const double step = largest_time_step(job);
+  const double per_step = largest_rate * step;
+  if (per_step <= kLargestStrainPerStep) {
+    return;
+  }
+  top.fail(rate_at, "a rate whose strain per time step stays below " +
+                        std::to_string(kLargestStrainPerStep) + " (it strains the cell by " +
+                        std::to_string(per_step) + " per step of " + std::to_string(step) +
+                        " s, the step that material.young_modulus = " +
+                        std::to_string(job.material.young_modulus) +
+                        " Pa, density and diameter allow): lower the rate or stiffen the grains");
+}
+
+// The loading stages' rates against the time step (isotropic: its rate per axis; shear: the
+// largest of its three principal rates).
+void check_loading_rates(const Fields& top, const core::Job& job) {
+  for (std::size_t k = 0; k < job.stages.size(); ++k) {
+    const std::string at = top.at("stages[" + std::to_string(k) + "]");
+    if (const auto* iso = std::get_if<core::IsotropicStage>(&job.stages[k])) {
+      check_strain_per_step(top, at + ".isotropic.strain_rate", std::abs(iso->strain_rate), job);
+    } else if (const auto* shear = std::get_if<core::ShearStage>(&job.stages[k])) {
+      const core::ShearRates r = core::shear_rates(shear->b, shear->axial_rate);
+      const double largest =
+          std::max({std::abs(r.axial), std::abs(r.intermediate), std::abs(r.lateral)});
+      check_strain_per_step(top, at + ".shear.axial_rate", largest, job);
+    }
+  }
+}
+
 // The stages, with save names unique within the job.
 void parse_stages(Fields& top, core::Job& job) {
   const json& stages = top.required("stages", "a non-empty array of stages");
@@ -240,6 +300,7 @@ core::Job parse_job(const json& description, const std::string& source) {
   core::Job job;
   parse_settings(top, job);
   parse_stages(top, job);
+  check_loading_rates(top, job);
   top.finish();
   return job;
 }

@@ -12,6 +12,20 @@ double damped_limit(double frequency, double damping_ratio) {
 }
 }  // namespace
 
+double pair_critical_time_step(const Material& material, double mass, double radius,
+                               bool with_friction) {
+  const double inertia = 0.4 * mass * radius * radius;
+  const double kn = material.normal_stiffness(2.0 * radius, 2.0 * radius);
+  const double kt = kn / material.stiffness_ratio;
+  double limit = damped_limit(std::sqrt(kn / (0.5 * mass)), material.normal_damping);
+  if (with_friction) {
+    const double inverse_effective_mass = 2.0 / mass + 2.0 * radius * radius / inertia;
+    limit = std::min(
+        limit, damped_limit(std::sqrt(kt * inverse_effective_mass), material.tangential_damping));
+  }
+  return limit;
+}
+
 double critical_time_step(const Material& material, const Particles& particles,
                           bool with_friction) {
   if (particles.size() == 0) {
@@ -19,18 +33,8 @@ double critical_time_step(const Material& material, const Particles& particles,
   }
   Eigen::Index smallest = 0;
   particles.mass.minCoeff(&smallest);
-  const double m = particles.mass[smallest];
-  const double r = particles.radius[smallest];
-  const double inertia = 0.4 * m * r * r;
-  const double kn = material.normal_stiffness(2.0 * r, 2.0 * r);
-  const double kt = kn / material.stiffness_ratio;
-  double limit = damped_limit(std::sqrt(kn / (0.5 * m)), material.normal_damping);
-  if (with_friction) {
-    const double inverse_effective_mass = 2.0 / m + 2.0 * r * r / inertia;
-    limit = std::min(
-        limit, damped_limit(std::sqrt(kt * inverse_effective_mass), material.tangential_damping));
-  }
-  return limit;
+  return pair_critical_time_step(material, particles.mass[smallest], particles.radius[smallest],
+                                 with_friction);
 }
 
 }  // namespace jam::core

@@ -14,4 +14,8 @@ namespace jam::core {
 /// which is why a safety factor well below 1 is applied on top.
 double critical_time_step(const Material& material, const Particles& particles, bool with_friction);
 
+/// The same limit [s] for a pair of equal solid spheres of the given mass [kg] and radius [m].
+double pair_critical_time_step(const Material& material, double mass, double radius,
+                               bool with_friction);
+
 }  // namespace jam::core

@@ -120,6 +120,12 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
        },
        "stages[4].shear.minimum_axial_strain"},
       {[](json& j) { j["recording"]["max_rows"] = 0; }, "recording.max_rows"},
+      {[](json& j) { j["stages"][4]["shear"]["window"] = 0.6; }, "stages[4].shear.window"},
+      {[](json& j) { j["stages"][4]["shear"]["maximum_axial_strain"] = 0.02; },
+       "stages[4].shear.maximum_axial_strain"},                 // below the default window of 0.05
+      {[](json& j) { j["material"]["young_modulus"] = 1e-3; },  // the first loading is named
+       "stages[3].isotropic.strain_rate"},
+      {[](json& j) { j["stages"][4]["shear"]["axial_rate"] = 1e5; }, "stages[4].shear.axial_rate"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "../x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "/tmp/x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = ".."; }, "stages[5].save.name"},
@@ -138,6 +144,27 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
     EXPECT_NE(message.find("job.json: " + c.path + ": expected"), std::string::npos)
         << c.path << " -> " << message;
   }
+}
+
+TEST(JobJson, ALoadingRateIsJudgedByItsStrainPerTimeStep) {
+  // E = 1e-3 Pa makes the step 0.04 s: 1/s would strain the cell by 4 % a step. The same
+  // grains loaded 1e5 times slower (1e-5/s) strain it by 4e-7, and run.
+  json soft = valid_job();
+  soft["material"]["young_modulus"] = 1e-3;
+  const std::string message = error_of(soft);
+  EXPECT_NE(message.find("young_modulus = 0.001"), std::string::npos) << message;
+  EXPECT_NE(message.find("lower the rate or stiffen the grains"), std::string::npos) << message;
+  soft["stages"][3]["isotropic"]["strain_rate"] = 1e-5;
+  soft["stages"][4]["shear"]["axial_rate"] = 1e-5;
+  EXPECT_EQ(error_of(soft), "");
+  // The shear's largest rate is its lateral one: at b = 1, twice the axial rate.
+  json fast = valid_job();
+  fast["stages"][4]["shear"]["b"] = 1.0;
+  fast["time_step"] = {{"fixed", 1e-6}};
+  fast["stages"][4]["shear"]["axial_rate"] = 400.0;  // 4e-4 axial, 8e-4 lateral per step
+  EXPECT_EQ(error_of(fast), "");
+  fast["stages"][4]["shear"]["axial_rate"] = 600.0;  // 1.2e-3 lateral per step
+  EXPECT_NE(error_of(fast).find("stages[4].shear.axial_rate"), std::string::npos);
 }
 
 TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {
