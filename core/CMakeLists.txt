@@ -19,6 +19,7 @@ add_library(jam_core
   particles/particles.cpp
   cell/periodic_cell.cpp
   neighbor/cell_list.cpp
+  neighbor/coincident_grains.cpp
   neighbor/neighbor_list.cpp
   contact/force_loop.cpp
   integrate/leapfrog.cpp

@@ -11,6 +11,7 @@
 #include "io/lammps_data_file.hpp"
 #include "io/packing_file.hpp"
 #include "io/state_file.hpp"
+#include "neighbor/coincident_grains.hpp"
 #include "particles/particles.hpp"
 #include "system/simulation.hpp"
 
@@ -47,9 +48,21 @@ StartFormat format_of(const std::string& path) {
   return StartFormat::packing;
 }
 
-// A state of the job's material and options at step 0 from grains at the given centres.
+// Centres closer than this fraction of the smallest diameter are one place: no contact normal.
+constexpr double kCoincidentFraction = 1e-6;
+
+// A state of the job's material and options at step 0 from grains at the given centres; two
+// grains at one place are refused (grain_name(i) names grain i in the message).
+template <class GrainName>
 core::State state_of(const core::Particles& particles, const Eigen::Vector3d& lengths,
-                     const core::Job& job) {
+                     const core::Job& job, const std::string& path, GrainName grain_name) {
+  const double distance = kCoincidentFraction * 2.0 * particles.radius.minCoeff();
+  if (const auto pair = core::coincident_grains(particles.position, lengths, distance)) {
+    throw std::invalid_argument(path + ": " + grain_name(pair->first) + " and " +
+                                grain_name(pair->second) +
+                                " have their centres at one place (closer than 1e-6 of a "
+                                "diameter): no contact can push them apart");
+  }
   return core::Simulation(particles, core::PeriodicCell(lengths), job.material, job.options).save();
 }
 
@@ -62,7 +75,9 @@ core::State read_starting_specimen(const std::string& path, const core::Job& job
     case StartFormat::packing: {
       const core::Packing packing = core::read_packing_file(path);
       return state_of(core::Particles::at_rest(packing.centres, job.material),
-                      Eigen::Vector3d::Constant(packing.side), job);
+                      Eigen::Vector3d::Constant(packing.side), job, path, [](Eigen::Index i) {
+                        return "grain " + std::to_string(i + 1) + " (of the centre lines)";
+                      });
     }
     case StartFormat::lammps_data: {
       const core::LammpsData data = core::read_lammps_data_file(path);
@@ -82,7 +97,9 @@ core::State read_starting_specimen(const std::string& path, const core::Job& job
       for (std::size_t i = 0; i < data.id.size(); ++i) {
         particles.id[i] = data.id[i] - 1;
       }
-      return state_of(particles, data.lengths, job);
+      return state_of(particles, data.lengths, job, path, [&](Eigen::Index i) {
+        return "atom " + std::to_string(data.id[static_cast<std::size_t>(i)]);
+      });
     }
   }
   throw std::logic_error("unreachable");

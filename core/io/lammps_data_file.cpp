@@ -73,6 +73,7 @@ class DataFileReader {
   std::string path_;
   long line_number_ = 0;
   std::int64_t count_ = -1;
+  std::int64_t types_ = -1;  // "N atom types" (-1: not given)
   Eigen::Vector3d low_ = Eigen::Vector3d::Constant(NAN), high_ = low_;
   std::string section_;  // empty: still in the header
   std::map<std::int64_t, AtomLine> atoms_;
@@ -133,6 +134,12 @@ void DataFileReader::header_line(const std::vector<std::string>& w) {
     }
     return;
   }
+  if (w.size() >= 3 && w[1] == "atom" && w[2] == "types") {
+    if (!whole_number(w[0], types_) || types_ < 1) {
+      fail("expected \"N atom types\" with N ≥ 1");
+    }
+    return;
+  }
   if (w.size() >= 6 && w[3] == "xy") {
     fail("a triclinic box (tilt factors xy xz yz); expected an orthogonal box");
   }
@@ -156,6 +163,13 @@ void DataFileReader::atom_line(const std::vector<std::string>& w) {
   std::int64_t id = 0;
   if (!whole_number(w[0], id) || id < 1) {
     fail("expected an atom id ≥ 1, got " + w[0]);
+  }
+  std::int64_t type = 0;
+  if (!whole_number(w[1], type) || type < 1 || (types_ > 0 && type > types_)) {
+    fail("expected an atom type from 1 to " +
+         (types_ > 0 ? std::to_string(types_) + " (the header's \"atom types\")"
+                     : std::string("the header's \"atom types\"")) +
+         ", got " + w[1]);
   }
   double x[5];
   for (std::size_t k = 0; k < 5; ++k) {

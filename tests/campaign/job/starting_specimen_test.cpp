@@ -114,5 +114,44 @@ TEST(starting_specimen, ABrokenPackingNamesItsLine) {
   std::filesystem::remove(path);
 }
 
+// The message of what read_starting_specimen throws for this text ("" when it reads).
+std::string refusal_of(const std::string& name, const std::string& text) {
+  const std::string path = scratch(name, text);
+  std::string message;
+  try {
+    read_starting_specimen(path, paper_job());
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  std::filesystem::remove(path);
+  return message;
+}
+
+TEST(starting_specimen, TwoGrainsAtOnePlaceAreRefusedByNameNotRunIntoABlowUp) {
+  // The third centre is the first's; the fourth is the second's seen through the cell's face.
+  const std::string packing =
+      "4 0.001\n0.0001 0.0001 0.0001\n0.0005 0.0005 0.0005\n0.0001 0.0001 0.0001\n"
+      "0.0015 0.0005 0.0005\n";
+  const std::string message = refusal_of("coincident.txt", packing);
+  EXPECT_NE(message.find("coincident.txt: grain 1 (of the centre lines) and grain 3"),
+            std::string::npos)
+      << message;
+  std::string lammps = two_grains;
+  lammps.replace(lammps.find("0.0004 0.0001 0.0002 0 0 1"), 26, "0.0 0.0005 0.0006 0 0 0");
+  EXPECT_NE(refusal_of("coincident.data", lammps).find("atom 3 and atom 7"), std::string::npos)
+      << refusal_of("coincident.data", lammps);
+  EXPECT_EQ(refusal_of("apart.txt", "2 0.001\n0.0001 0.0001 0.0001\n0.0001 0.0001 0.0002\n"), "");
+}
+
+TEST(starting_specimen, AnAtomTypeBeyondTheHeadersTypesIsRefusedWithItsLine) {
+  std::string text = two_grains;
+  text.replace(text.find("7 1 0.00017"), 11, "7 2 0.00017");
+  const std::string message = refusal_of("type2.data", text);
+  EXPECT_NE(message.find("type2.data:12: expected an atom type from 1 to 1"), std::string::npos)
+      << message;
+  text.replace(text.find("1 atom types"), 12, "2 atom types");
+  EXPECT_EQ(refusal_of("types2.data", text), "");
+}
+
 }  // namespace
 }  // namespace jam::campaign
