@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 #include <span>
+#include <sstream>
 #include <variant>
 
 #include "jamming/threshold_jamming_density.hpp"
@@ -138,9 +139,54 @@ void add_friction_point(CampaignAnalysis& a, const campaign::StoreReader& store,
   a.friction.push_back(point);
 }
 
+// How the last isotropic loading before stage `save` ended when it reached none of its targets
+// (outcome solid_fraction_limit or step_limit); empty when it reached one, or there is none.
+std::string shortfall_before(const core::Job& job, const std::vector<core::StageOutcome>& outcomes,
+                             std::size_t save) {
+  std::optional<std::size_t> loading;
+  std::size_t loadings_before = 0;  // isotropic stages before `loading`
+  for (std::size_t k = 0, seen = 0; k < save; ++k) {
+    if (std::holds_alternative<core::IsotropicStage>(job.stages[k])) {
+      loading = k;
+      loadings_before = seen++;
+    }
+  }
+  if (!loading) {
+    return "";
+  }
+  std::size_t seen = 0;
+  for (const auto& o : outcomes) {
+    if (o.stage != core::StageKind::isotropic || seen++ != loadings_before) {
+      continue;
+    }
+    if (o.outcome != core::Outcome::solid_fraction_limit &&
+        o.outcome != core::Outcome::step_limit) {
+      return "";
+    }
+    const auto& stage = std::get<core::IsotropicStage>(job.stages[*loading]);
+    std::ostringstream note;
+    note << "isotropic stages[" << *loading << "] ended at " << core::outcome_name(o.outcome)
+         << " before";
+    if (stage.target_pressure > 0.0) {
+      note << " p' = " << stage.target_pressure;
+    }
+    if (stage.target_solid_fraction > 0.0) {
+      note << (stage.target_pressure > 0.0 ? " or" : "")
+           << " phi = " << stage.target_solid_fraction;
+    }
+    if (stage.target_strain > 0.0) {
+      note << (stage.target_pressure > 0.0 || stage.target_solid_fraction > 0.0 ? " or" : "")
+           << " volumetric strain " << stage.target_strain;
+    }
+    return note.str();
+  }
+  return "";
+}
+
 void add_specimens(CampaignAnalysis& a, const campaign::StoreReader& store, const StoredJob& stored,
                    campaign::JobRole role, const core::Job& job,
                    const std::vector<core::Row>& rows) {
+  const std::vector<core::StageOutcome> outcomes = store.outcomes(stored);
   for (const std::size_t k : stages_of<core::SaveStage>(job)) {
     const core::Row* last = nullptr;
     for (const auto& r : rows) {
@@ -151,7 +197,8 @@ void add_specimens(CampaignAnalysis& a, const campaign::StoreReader& store, cons
     if (last) {
       a.specimens.push_back({label_of(stored, store), role,
                              std::get<core::SaveStage>(job.stages[k]).name, last->solid_fraction,
-                             last->pressure, last->non_rattler_coordination});
+                             last->pressure, last->non_rattler_coordination,
+                             shortfall_before(job, outcomes, k)});
     }
   }
 }

@@ -64,6 +64,10 @@ struct SpecimenPoint {
   campaign::JobRole role = campaign::JobRole::other;  ///< of the job that saved it
   std::string name;
   double phi = 0.0, pressure = 0.0, z4 = 0.0;
+  /// Empty when every loading before the save reached one of its targets; otherwise how the
+  /// last one ended instead ("isotropic stages[4] ended at solid_fraction_limit before p' = 1"):
+  /// the specimen is not the state its set asked for.
+  std::string short_of_target;
 };
 
 /// An isotropic expansion (unloading) curve.

@@ -295,12 +295,29 @@ std::string specimens_table(const CampaignAnalysis& a) {
   // A specimen can carry p' > 0 without one: a gas's collisions, or a small frictional packing
   // whose 4-core is empty (every grain has fewer than 4 contacts once rattlers are peeled off,
   // though Z is about 5): analysis/README.md.
-  return csv_table("set,set_index,role,specimen,phi,p,z4,load_bearing\n", a.specimens,
-                   [](std::ostream& row_out, const auto& s) {
+  // short_of_target: how the loading before the save ended when it reached none of its
+  // targets (empty when it reached one).
+  return csv_table("set,set_index,role,specimen,phi,p,z4,load_bearing,short_of_target\n",
+                   a.specimens, [](std::ostream& row_out, const auto& s) {
                      row_out << s.label.set << ',' << s.label.set_index << ','
                              << campaign::role_name(s.role) << ',' << s.name << ',' << s.phi << ','
-                             << s.pressure << ',' << s.z4 << ',' << (s.z4 > 0.0 ? "true" : "false");
+                             << s.pressure << ',' << s.z4 << ',' << (s.z4 > 0.0 ? "true" : "false")
+                             << ',' << s.short_of_target;
                    });
+}
+
+// The saved specimens whose preparation reached none of its targets, one line each.
+std::vector<std::string> specimens_short_of_target(const CampaignAnalysis& a) {
+  std::vector<std::string> lines;
+  for (const auto& s : a.specimens) {
+    if (!s.short_of_target.empty()) {
+      lines.push_back(s.label.set + " " + std::to_string(s.label.set_index) + " (" + s.name +
+                      ", phi " + value(s.phi) + ", p' " + value(s.pressure) +
+                      "): " + s.short_of_target +
+                      "; saved and analysed as it is, not the state its set asked for");
+    }
+  }
+  return lines;
 }
 
 std::string varying_friction_table(const CampaignAnalysis& a) {
@@ -425,6 +442,7 @@ std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::st
   md << answers_markdown(a);
   list_section("Missing", a.missing, md);
   list_section("Failed jobs", a.failures, md);
+  list_section("Specimens short of their target", specimens_short_of_target(a), md);
   md << "## Figures\n\n";
   for (const auto& f : figures) {
     md << "![" << f << "](" << f << ")\n\n";
@@ -472,6 +490,7 @@ json report_json(const CampaignAnalysis& a) {
   report["best_envelope"] = a.best_envelope;
   report["varying_friction"] = varying_friction_json(a);
   report["missing"] = a.missing;
+  report["specimens_short_of_target"] = specimens_short_of_target(a);
   report["answers"] = answers_json(a);
   return report;
 }

@@ -57,6 +57,8 @@ TEST(CampaignAnalysis, ReportHasEveryContractKey) {
   EXPECT_TRUE(r["lade_duncan"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["matsuoka_nakai"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["critical_state_line"].contains("form"));
+  // Both dense specimens reached their target pressure.
+  EXPECT_TRUE(r["specimens_short_of_target"].empty()) << r["specimens_short_of_target"];
 
   std::vector<std::string> notes;
   const auto figures = write_figures(a, folder / "out", notes);
@@ -99,6 +101,30 @@ TEST(CampaignAnalysis, StoresOfOneStudyAreAnalysedTogether) {
     EXPECT_NE(std::string(e.what()).find("is also a job of another store"), std::string::npos)
         << e.what();
   }
+  fs::remove_all(folder);
+}
+
+TEST(CampaignAnalysis, ASpecimenThatNeverReachedItsTargetPressureIsNamedNotTakenForDense) {
+  // A target of p' = 0.5 to 1 is out of reach: the loading ends at the phi = 0.72 limit, the
+  // specimen is saved there, and the analysis says so for each (the shear jobs not run).
+  const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_short";
+  const campaign::StoreReader store(make_tiny_store(folder, {4}, [](nlohmann::json& c) {
+    c["sets"][1]["parameters"]["target"]["log_uniform"] = {0.5, 1.0};
+  }));
+  const CampaignAnalysis a = analyse_campaign(store);
+  ASSERT_EQ(a.specimens.size(), 2u);
+  for (const auto& s : a.specimens) {
+    EXPECT_NE(s.short_of_target.find("isotropic stages[4] ended at solid_fraction_limit before "
+                                     "p' = "),
+              std::string::npos)
+        << s.short_of_target;
+    EXPECT_GT(s.phi, 0.71);
+  }
+  const nlohmann::json r = report_json(a);
+  ASSERT_EQ(r["specimens_short_of_target"].size(), 2u);
+  EXPECT_NE(
+      r["specimens_short_of_target"][0].get<std::string>().find("not the state its set asked for"),
+      std::string::npos);
   fs::remove_all(folder);
 }
 
