@@ -111,7 +111,15 @@ Prepared prepare(const std::string& job_path, const std::string& start_path,
       jam::campaign::job_hash(description, start_identity, 1);
   runner.emplace(job, start);  // refuses a stage list that cannot run
   if (std::filesystem::exists(checkpoint_path)) {
-    jam::core::JobState state = jam::core::read_job_state_file(checkpoint_path);
+    jam::core::JobState state;
+    try {
+      state = jam::core::read_job_state_file(checkpoint_path);
+    } catch (const std::runtime_error& e) {  // damaged or cut short: no rerun can resume it
+      throw std::invalid_argument(std::string(e.what()) +
+                                  "; it cannot resume the job: remove it to run the job from its "
+                                  "beginning (rm '" +
+                                  checkpoint_path + "'), or give another --checkpoint");
+    }
     if (state.job_identity == first_version_identity) {
       throw std::invalid_argument(
           checkpoint_path +

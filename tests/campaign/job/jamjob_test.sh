@@ -1,7 +1,8 @@
 #!/bin/bash
 # jamjob refuses bad input with status 2 and writes nothing: a save name that leaves --out (../x,
 # an absolute path, a NUL byte), two saves with one name, a first stage other than insert without
-# --start, two inserts, --out "", another job's checkpoint. A job that records a non-finite
+# --start, two inserts, --out "", another job's checkpoint, a damaged checkpoint (with the hint
+# to remove it). A job that records a non-finite
 # number (E = 1e300) fails (status 1) with its reason, never done with numbers.
 # Usage: jamjob_test.sh JAMJOB
 set -u
@@ -55,6 +56,18 @@ grep -q "another job" refused.log || fail "no message about another job's checkp
 "$jamjob" good.json --out keep/good-again --checkpoint good.jobstate > again.log 2>&1 || fail "its own job refused its checkpoint: $(tail -3 again.log)"
 grep -q '"resumed_from"' again.log || fail "the job did not resume from its own checkpoint"
 
+# A damaged checkpoint is refused, left as it was, and the message says how to start afresh.
+cp good.jobstate damaged.jobstate
+dd if=/dev/zero of=damaged.jobstate bs=1 count=64 seek=200 conv=notrunc 2> /dev/null
+sum=$(sha256sum < damaged.jobstate)
+refused "a damaged checkpoint" good.json --out keep/damaged --checkpoint damaged.jobstate
+grep -q "damaged state file.*remove it to run the job from its beginning (rm 'damaged.jobstate')" refused.log ||
+  fail "no hint to remove the damaged checkpoint: $(cat refused.log)"
+[ "$(sha256sum < damaged.jobstate)" = "$sum" ] || fail "the damaged checkpoint was modified"
+rm damaged.jobstate
+"$jamjob" good.json --out keep/damaged --checkpoint damaged.jobstate > afresh.log 2>&1 ||
+  fail "the job did not run afresh once its damaged checkpoint was removed: $(tail -3 afresh.log)"
+
 # A non-finite recorded number fails the job with its reason.
 job huge.json '' '"young_modulus": 1e300'
 "$jamjob" huge.json --out keep/huge > huge.log 2>&1; status=$?
@@ -62,4 +75,4 @@ job huge.json '' '"young_modulus": 1e300'
 grep -q '"status": "failed"' keep/huge/summary.json || fail "E = 1e300 is not failed: $(cat keep/huge/summary.json)"
 grep -q "non-finite recorded value" keep/huge/summary.json || fail "no reason for E = 1e300"
 grep -qi "nan\|inf" keep/huge/rows.csv && fail "non-finite numbers in rows.csv"
-echo "ok: bad save names, twin saves, stage orders, --out \"\", another job's checkpoint refused; non-finite fails"
+echo "ok: bad save names, twin saves, stage orders, --out \"\", another job's and a damaged checkpoint refused; non-finite fails"
