@@ -278,7 +278,7 @@ int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
 constexpr const char* exit_statuses =
     "0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
     "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
-    "SIGTERM or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
+    "SIGTERM, SIGHUP or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
     "error: 2.";
 
 int main(int argc, char** argv) {

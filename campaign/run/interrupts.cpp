@@ -29,6 +29,13 @@ void catch_interrupts() {
   for (const int signal : {SIGTERM, SIGUSR1, SIGINT}) {
     sigaction(signal, &action, nullptr);
   }
+  // The terminal closed: stop as for SIGTERM rather than die without a checkpoint, unless the
+  // run was started to outlive it (nohup ignores SIGHUP, and so does this process then).
+  struct sigaction hangup {};
+  sigaction(SIGHUP, nullptr, &hangup);
+  if (hangup.sa_handler != SIG_IGN) {
+    sigaction(SIGHUP, &action, nullptr);
+  }
 }
 
 bool interrupt_requested() {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// SIGTERM and SIGUSR1 (how SLURM and mpirun announce a time limit or preemption) and SIGINT
-/// become a request to checkpoint and stop.
+/// SIGTERM and SIGUSR1 (how SLURM and mpirun announce a time limit or preemption), SIGINT and
+/// SIGHUP (a closed terminal; not when started under nohup) become a request to checkpoint and
+/// stop.
 
 namespace jam::campaign {
 

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Exit statuses are the same under mpirun as with one rank:
 #  1. a usage error is status 2 in every binary (not CLI11's 105-114), printed once;
-#  2. SIGINT and SIGTERM end a run with status 3 (every running job checkpointed) with one
-#     rank, and through jamcampaign-mpirun with two; the same command completes it;
+#  2. SIGINT, SIGTERM and SIGHUP end a run with status 3 (every running job checkpointed) with
+#     one rank, and through jamcampaign-mpirun with two; the same command completes it;
 #  3. a store of another campaign is refused with status 2, a message, no MPI_Abort banner and
 #     nothing written beside it;
 #  4. a run that cannot start (MPI's session folder, TMPDIR, not a writable folder) ends with
@@ -58,7 +58,9 @@ interrupt INT one-rank-int "$bin/jamcampaign"
 interrupt TERM one-rank-term "$bin/jamcampaign"
 interrupt INT two-ranks-int "$bin/jamcampaign-mpirun" 2
 interrupt TERM two-ranks-term "$bin/jamcampaign-mpirun" 2
-echo "ok: SIGINT and SIGTERM end with status 3 on one rank and through jamcampaign-mpirun on two"
+interrupt HUP one-rank-hup "$bin/jamcampaign"
+interrupt HUP two-ranks-hup "$bin/jamcampaign-mpirun" 2  # the launcher must not die and leave mpirun
+echo "ok: SIGINT, SIGTERM and SIGHUP end with status 3 on one rank and through jamcampaign-mpirun on two"
 
 sed 's/"seed": 7/"seed": 8/' "$campaign" > other.json
 cp one-rank-int.h5 other.h5
