@@ -85,21 +85,58 @@ void export_specimens(const std::vector<ExportedSpecimen>& exports, const std::s
   }
 }
 
-// Creates the output folder (or refuses it), removes what an earlier jamanalyze wrote there and
-// is still as written (its manifest) and returns the time from which the files written count as
-// this analysis's.
-std::filesystem::file_time_type start_output(const std::string& out) {
+// An analysis's writing into --out: what the analysis before it listed, and the time from which
+// the files written count as this analysis's.
+struct OutputRun {
+  std::string out;
+  std::vector<jam::analysis::ListedFile> earlier;
+  std::filesystem::file_time_type since;
+};
+
+// Creates the output folder (or refuses it) and reads what an earlier jamanalyze wrote there;
+// nothing is removed yet.
+OutputRun start_output(const std::string& out) {
   jam::analysis::prepare_output_folder(out);
-  const auto earlier = jam::analysis::remove_earlier_output(out);
-  if (!earlier.removed.empty()) {
-    std::cout << "jamanalyze: removed " << earlier.removed.size()
-              << " files an earlier analysis wrote in " << out << " (listed in its "
-              << jam::analysis::manifest_name << ")\n";
+  OutputRun run{out, jam::analysis::read_output_manifest(out), {}};
+  run.since = jam::analysis::open_output_manifest(out, run.earlier);
+  return run;
+}
+
+// Once every file is written: removes the earlier analysis's files this one did not write again
+// and that are still as written, and lists this analysis's files.
+void finish_output(const OutputRun& run) {
+  const auto earlier = jam::analysis::earlier_output(run.out, run.earlier, run.since);
+  const auto removed = jam::analysis::remove_earlier_output(run.out, earlier);
+  jam::analysis::write_output_manifest(run.out, run.since);
+  if (!removed.empty()) {
+    std::cout << "jamanalyze: removed " << removed.size() << " files an earlier analysis wrote in "
+              << run.out << " and this one did not (listed in its " << jam::analysis::manifest_name
+              << ")\n";
   }
   for (const auto& left : earlier.left) {
-    std::cout << "jamanalyze: left " << out << "/" << left << "\n";
+    std::cout << "jamanalyze: left " << run.out << "/" << left << "\n";
   }
-  return jam::analysis::open_output_manifest(out);
+}
+
+// Writes into --out with write(); when it fails half way (a full disk), nothing earlier is
+// removed and the manifest lists both what this analysis wrote and the earlier files it did not
+// replace, so that the next analysis still removes them.
+template <class Write>
+void write_output(const std::string& out, Write write) {
+  const OutputRun run = start_output(out);
+  try {
+    write();
+  } catch (const std::exception& e) {
+    try {
+      const auto earlier = jam::analysis::earlier_output(run.out, run.earlier, run.since);
+      jam::analysis::write_output_manifest(run.out, run.since, earlier.unchanged);
+    } catch (const std::exception&) {  // the manifest listing the earlier files stays
+    }
+    throw std::runtime_error(std::string(e.what()) + " (nothing of the earlier analysis in " + out +
+                             " was removed; its files that this one had not yet " +
+                             "replaced are still there)");
+  }
+  finish_output(run);
 }
 
 // The single-store report: report.md, report.json, tables and figures.
@@ -114,15 +151,15 @@ void report(const std::string& store_path, const std::vector<std::string>& merge
   }
   const auto specimens = read_exports(store, exports);
   const jam::analysis::CampaignAnalysis analysis = jam::analysis::analyse_campaign(store, others);
-  const auto since = start_output(out);
-  export_specimens(specimens, out);
-  std::vector<std::string> notes;
-  const auto figures = jam::analysis::write_figures(analysis, out, notes);
-  jam::analysis::write_report_files(analysis, out, figures);
+  std::vector<std::string> notes, figures;
+  write_output(out, [&] {
+    export_specimens(specimens, out);
+    figures = jam::analysis::write_figures(analysis, out, notes);
+    jam::analysis::write_report_files(analysis, out, figures);
+  });
   for (const auto& note : notes) {
     std::cout << "jamanalyze: " << note << "\n";
   }
-  jam::analysis::write_output_manifest(out, since);
   for (const auto& missing : analysis.missing) {
     std::cout << "jamanalyze: missing: " << missing << "\n";
   }
@@ -175,16 +212,17 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
   for (const auto& path : paths) {  // every store opens before anything is written
     readers.push_back(std::make_unique<jam::campaign::StoreReader>(path));
   }
-  const auto since = start_output(out);
   std::vector<jam::analysis::AnalysedStore> stores;
   for (const auto& store : readers) {
     stores.push_back(jam::analysis::analyse_store(*store, throughput));
   }
   const jam::analysis::Comparison comparison = jam::analysis::compare_stores(stores, throughput);
   std::vector<std::string> notes;
-  const auto figure = jam::analysis::write_comparison_figure(comparison, out, notes);
-  jam::analysis::write_comparison_files(comparison, out, figure);
-  jam::analysis::write_output_manifest(out, since);
+  std::optional<std::string> figure;
+  write_output(out, [&] {
+    figure = jam::analysis::write_comparison_figure(comparison, out, notes);
+    jam::analysis::write_comparison_files(comparison, out, figure);
+  });
   print_comparison(comparison);
   for (const auto& note : notes) {
     std::cout << "jamanalyze: " << note << "\n";
@@ -201,9 +239,11 @@ void compare(const std::vector<std::string>& paths, const std::string& out,
 constexpr const char* exit_statuses =
     "0 written; 2 bad input or a failed analysis (a store that does not open, an --export "
     "that names no saved specimen, an --out that holds a campaign's files: nothing written or "
-    "removed) or a command-line error.\nBefore writing, the files an earlier jamanalyze wrote "
-    "into --out that are still as it wrote them (its jamanalyze-manifest.txt lists their sizes "
-    "and checksums) are removed; nothing else is.";
+    "removed; an --out inside a store's .jobs folder; a write that fails, on a full disk say) "
+    "or a command-line error.\nOnce every file is written, the files an earlier jamanalyze "
+    "wrote into --out that this one did not write again and that are still as it wrote them "
+    "(its jamanalyze-manifest.txt lists their sizes and checksums) are removed; nothing else is, "
+    "and nothing at all when writing fails.";
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -65,6 +65,16 @@ bool is_hdf5(const fs::path& file) {
   return in.read(signature, 8) && std::string(signature, 8) == "\x89HDF\r\n\x1a\n";
 }
 
+// The manifest's lines of these files: "SIZE CHECKSUM PATH", or the bare path of an entry an
+// older manifest gave without them.
+std::vector<std::string> manifest_lines(const std::vector<ListedFile>& files) {
+  std::vector<std::string> lines;
+  for (const ListedFile& f : files) {
+    lines.push_back(f.verified ? std::to_string(f.size) + " " + f.checksum + " " + f.name : f.name);
+  }
+  return lines;
+}
+
 void write_manifest(const fs::path& folder, const std::vector<std::string>& lines) {
   write_text_file_atomically((folder / manifest_name).string(), [&](std::ostream& out) {
     out << "# the files jamanalyze wrote into this folder (size in bytes, FNV-1a 64 checksum, "
@@ -99,6 +109,20 @@ void prepare_output_folder(const fs::path& folder) {
   if (fs::exists(folder) && !fs::is_directory(folder)) {
     throw std::runtime_error(folder.string() + ": --out names a file, not a folder");
   }
+  if (!error) {
+    for (fs::path at = absolute; at != at.root_path() && !at.empty(); at = at.parent_path()) {
+      const std::string name = at.filename().string();
+      if (name.size() <= 5 || !name.ends_with(".jobs")) {
+        continue;
+      }
+      const fs::path store = at.parent_path() / name.substr(0, name.size() - 5);
+      if (fs::exists(store)) {
+        throw std::runtime_error(folder.string() + ": --out lies inside " + at.string() +
+                                 ", the job folder of the store " + store.string() +
+                                 ", which the campaign removes when it completes");
+      }
+    }
+  }
   if (fs::is_directory(folder)) {
     for (const auto& entry : fs::directory_iterator(folder, error)) {
       const std::string name = entry.path().filename().string();
@@ -119,61 +143,83 @@ void prepare_output_folder(const fs::path& folder) {
   }
 }
 
-EarlierOutput remove_earlier_output(const fs::path& folder) {
-  EarlierOutput out;
+std::vector<ListedFile> read_output_manifest(const fs::path& folder) {
+  std::vector<ListedFile> listed;
   std::ifstream in(folder / manifest_name);
-  if (!in) {
-    return out;
-  }
-  for (std::string line; std::getline(in, line);) {
+  for (std::string line; in && std::getline(in, line);) {
     if (line.empty() || line[0] == '#') {
       continue;
     }
     // "SIZE CHECKSUM PATH", or an older manifest's bare path.
     std::istringstream fields(line);
-    std::uintmax_t size = 0;
-    std::string sum, name = line;
-    const bool verified = static_cast<bool>(fields >> size >> sum) && sum.size() == 16 &&
-                          static_cast<bool>(fields.get() == ' ');
-    if (verified) {
-      std::getline(fields, name);
+    ListedFile file;
+    file.name = line;
+    file.verified = static_cast<bool>(fields >> file.size >> file.checksum) &&
+                    file.checksum.size() == 16 && static_cast<bool>(fields.get() == ' ');
+    if (file.verified) {
+      std::getline(fields, file.name);
+    } else {
+      file.size = 0;
+      file.checksum.clear();
     }
-    const fs::path entry(name);
+    listed.push_back(file);
+  }
+  return listed;
+}
+
+fs::file_time_type open_output_manifest(const fs::path& folder,
+                                        const std::vector<ListedFile>& earlier) {
+  write_manifest(folder, manifest_lines(earlier));
+  return fs::last_write_time(folder / manifest_name);
+}
+
+EarlierOutput earlier_output(const fs::path& folder, const std::vector<ListedFile>& earlier,
+                             fs::file_time_type since) {
+  EarlierOutput out;
+  for (const ListedFile& listed : earlier) {
+    const fs::path entry(listed.name);
     const fs::path file = folder / entry;
     std::error_code error;
     if (!is_output_location(entry) || !reached_without_links(folder, entry)) {
-      out.left.push_back(name + " (not a place jamanalyze writes to)");
+      out.left.push_back(listed.name + " (not a place jamanalyze writes to)");
       continue;
     }
-    if (!fs::is_regular_file(fs::symlink_status(file, error))) {
-      continue;  // gone already
+    if (!fs::is_regular_file(fs::symlink_status(file, error)) ||
+        fs::last_write_time(file, error) >= since) {
+      continue;  // gone already, or this analysis's own now
     }
-    if (verified) {
+    if (listed.verified) {
       const auto now = checksum(file);
-      if (fs::file_size(file, error) != size || !now || hex(*now) != sum) {
-        out.left.push_back(name + " (changed since jamanalyze wrote it)");
+      if (fs::file_size(file, error) != listed.size || !now || hex(*now) != listed.checksum) {
+        out.left.push_back(listed.name + " (changed since jamanalyze wrote it)");
         continue;
       }
     }
+    out.unchanged.push_back(listed);
+  }
+  return out;
+}
+
+std::vector<std::string> remove_earlier_output(const fs::path& folder,
+                                               const EarlierOutput& earlier) {
+  std::vector<std::string> removed;
+  for (const ListedFile& listed : earlier.unchanged) {
+    const fs::path file = folder / listed.name;
+    std::error_code error;
     if (!fs::remove(file, error)) {
       continue;
     }
-    out.removed.push_back(name);
+    removed.push_back(listed.name);
     for (fs::path parent = file.parent_path(); parent != folder && fs::is_empty(parent, error);
          parent = parent.parent_path()) {
       fs::remove(parent, error);
     }
   }
-  fs::remove(folder / manifest_name);
-  return out;
+  return removed;
 }
 
-fs::file_time_type open_output_manifest(const fs::path& folder) {
-  write_manifest(folder, {});
-  return fs::last_write_time(folder / manifest_name);
-}
-
-void write_output_manifest(const fs::path& folder, fs::file_time_type since) {
+void write_output_manifest(const fs::path& folder, fs::file_time_type since,
+                           const std::vector<ListedFile>& kept) {
   std::vector<fs::path> candidates;
   for (const char* name : output_files) {
     candidates.push_back(folder / name);
@@ -188,7 +234,7 @@ void write_output_manifest(const fs::path& folder, fs::file_time_type since) {
       candidates.push_back(entry.path());
     }
   }
-  std::vector<std::string> lines;
+  std::vector<ListedFile> files = kept;
   for (const auto& path : candidates) {
     std::error_code error;
     if (!fs::is_regular_file(fs::symlink_status(path, error)) ||
@@ -200,13 +246,11 @@ void write_output_manifest(const fs::path& folder, fs::file_time_type since) {
     if (!sum || !reached_without_links(folder, relative)) {
       continue;
     }
-    lines.push_back(std::to_string(fs::file_size(path, error)) + " " + hex(*sum) + " " +
-                    relative.string());
+    files.push_back({relative.string(), true, fs::file_size(path, error), hex(*sum)});
   }
-  std::sort(lines.begin(), lines.end(), [](const std::string& x, const std::string& y) {
-    return x.substr(x.find(' ', x.find(' ') + 1)) < y.substr(y.find(' ', y.find(' ') + 1));
-  });
-  write_manifest(folder, lines);
+  std::sort(files.begin(), files.end(),
+            [](const ListedFile& x, const ListedFile& y) { return x.name < y.name; });
+  write_manifest(folder, manifest_lines(files));
 }
 
 }  // namespace jam::analysis

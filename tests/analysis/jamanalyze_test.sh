@@ -59,6 +59,13 @@ sum_before=$(md5sum tiny.h5)
 [ $? -eq 2 ] || fail "--out at the store's folder did not exit 2: $(cat here.log)"
 grep -q "holds a campaign's files" here.log || fail "--out at the store's folder: $(cat here.log)"
 [ "$(md5sum tiny.h5)" = "$sum_before" ] || fail "the store changed"
+# Inside the store's job folder (there while the campaign runs, removed when it completes).
+mkdir tiny.h5.jobs
+"$jamanalyze" tiny.h5 --out tiny.h5.jobs/analysis > jobs.log 2>&1
+[ $? -eq 2 ] || fail "--out inside tiny.h5.jobs did not exit 2: $(cat jobs.log)"
+grep -q "the job folder of the store" jobs.log || fail "--out inside tiny.h5.jobs: $(cat jobs.log)"
+[ -z "$(ls -A tiny.h5.jobs)" ] || fail "--out inside tiny.h5.jobs wrote there"
+rmdir tiny.h5.jobs
 "$jamanalyze" tiny.h5 --out / > root.log 2>&1
 [ $? -eq 2 ] || fail "--out / did not exit 2: $(cat root.log)"
 
