@@ -1,6 +1,7 @@
 # Jobs from JSON (no MPI): the parser, content hashes and the single-job front end.
-# run/interrupts.cpp (signals to a stop request, no MPI) and run/step_slice.cpp (steps between
-# looks at the clock) serve jamjob as well as the campaign.
+# run/interrupts.cpp (signals to a stop request, no MPI), run/step_slice.cpp (steps between
+# looks at the clock) and run/test_freeze.cpp (the tests' stop at an event) serve jamjob as well
+# as the campaign.
 jam_library(job
   SOURCES
   job/json_fields.cpp
@@ -11,6 +12,7 @@ jam_library(job
   plan/job_role.cpp
   run/interrupts.cpp
   run/step_slice.cpp
+  run/test_freeze.cpp
   LINKS jam::core nlohmann_json::nlohmann_json)
 
 add_executable(jamjob job/jamjob.cpp)
@@ -42,7 +44,6 @@ jam_library(campaign
   run/store_path.cpp
   run/job_execution.cpp
   run/startup_check.cpp
-  run/test_freeze.cpp
   run/scheduler.cpp
   run/schedule_forecast.cpp
   run/status_report.cpp

@@ -19,6 +19,7 @@
 #include "protocol/job_state_file.hpp"
 #include "run/interrupts.hpp"
 #include "run/step_slice.hpp"
+#include "run/test_freeze.hpp"
 #include "system/results_version.hpp"
 #include "version/build_info.hpp"
 
@@ -243,6 +244,11 @@ int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
                   << jam::core::outcome_name(outcome.outcome) << " after " << outcome.steps
                   << " steps" << std::endl;
       }
+      jam::campaign::count_steps_for_test(steps() - before);
+      if (!finished && !jam::campaign::interrupt_requested() && jam::campaign::test_freeze_due()) {
+        checkpoint();
+        jam::campaign::freeze_for_test();  // a signal sent while stopped is handled below
+      }
       if (!finished && jam::campaign::interrupt_requested()) {
         checkpoint();
         std::cerr << "jamjob: interrupted; checkpoint in " << o.checkpoint_path
@@ -278,7 +284,8 @@ int run_job(const Options& o, bool implicit_checkpoint, Prepared& prepared) {
 constexpr const char* exit_statuses =
     "0 done; 1 the job failed (a blow-up, a cell too small, a non-finite number: "
     "the reason in summary.json); 2 bad input (nothing written); 3 interrupted by SIGINT, "
-    "SIGTERM, SIGHUP or SIGUSR1 after a checkpoint (run the same command to resume); a command-line "
+    "SIGTERM, SIGHUP or SIGUSR1 after a checkpoint (run the same command to resume); a "
+    "command-line "
     "error: 2.";
 
 int main(int argc, char** argv) {

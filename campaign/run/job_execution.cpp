@@ -108,29 +108,33 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       });
       last_checkpoint = Clock::now();
     };
+    const auto write_live_state = [&] {
+      const double since_live = seconds_since(last_live);
+      const double rate = static_cast<double>(steps - steps_at_live) / since_live;
+      job_file("live state", [&] {
+        write_file_atomically(
+            files.live(job.hash),
+            live_job_json(live_job(job, control.rank, runner->result(), rate)).dump(),
+            "live state");
+        return 0;
+      });
+      last_live = Clock::now();
+      steps_at_live = steps;
+    };
     auto slice_begin = Clock::now();
     while (!runner->run(slice)) {
       const std::int64_t slice_steps = runner->result().steps - steps;
       steps = runner->result().steps;
       slice = next_slice(slice, seconds_since(slice_begin));
-      const double since_live = seconds_since(last_live);
-      if (since_live >= control.live_seconds) {
-        const double rate = static_cast<double>(steps - steps_at_live) / since_live;
-        job_file("live state", [&] {
-          write_file_atomically(
-              files.live(job.hash),
-              live_job_json(live_job(job, control.rank, runner->result(), rate)).dump(),
-              "live state");
-          return 0;
-        });
-        last_live = Clock::now();
-        steps_at_live = steps;
+      if (seconds_since(last_live) >= control.live_seconds) {
+        write_live_state();
       }
       count_steps_for_test(slice_steps);
       const auto stop_wanted = [&] { return control.stop_requested && control.stop_requested(); };
       bool stop = stop_wanted();
       if (!stop && test_freeze_due()) {
         write_checkpoint();
+        write_live_state();  // what --status shows of the job while it is stopped
         freeze_for_test();
         stop = stop_wanted();  // a signal sent while stopped is handled on continuing
       }

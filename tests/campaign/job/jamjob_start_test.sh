@@ -32,12 +32,19 @@ grep -q "junk.txt" junk.log || fail "the junk file is not named: $(cat junk.log)
 # Progress lines, SIGTERM, resume.
 printf '{"stages": [{"insert": {"solid_fraction": 0.5, "side": 6e-4, "seed": 3}}, {"relax": {"max_steps": 2000000, "check_interval": 1000, "force_ratio": 1e-12, "gas_speed_per_diameter": 1e-30}}]}\n' > long.json
 "$jamjob" long.json --out whole > whole.log 2>&1 || fail "the uninterrupted job: $(tail -3 whole.log)"
-"$jamjob" long.json --out cut --status-seconds 0.05 > cut.log 2>&1 &
+# Stopped inside the relaxation by the test hook (campaign/run/test_freeze.hpp) after 300 000
+# of its 2e6 steps, whatever the machine's speed; signalled while stopped, then continued.
+rm -f cut.frozen cut.frozen.claim
+JAMCAMPAIGN_TEST_FREEZE_AFTER_STEPS=300000 JAMCAMPAIGN_TEST_FREEZE_MARKER=$work/cut.frozen \
+  "$jamjob" long.json --out cut --status-seconds 0.01 > cut.log 2>&1 &
 pid=$!
-for _ in $(seq 200); do grep -q "jamjob: stage 2 of 2 (relax)" cut.log && break; sleep 0.05; done
-grep -q "jamjob: stage 2 of 2 (relax), [0-9]* steps" cut.log || fail "no progress line: $(cat cut.log)"
+while [ ! -s cut.frozen ] && kill -0 "$pid" 2>/dev/null; do sleep 0.02; done
+[ -s cut.frozen ] || fail "the job ended before the hook stopped it: $(tail -3 cut.log)"
 kill -TERM "$pid"
+kill -CONT "$pid"
 wait "$pid"; status=$?
+# 300 000 steps of 40 grains take tens of status periods of 0.01 s on any machine.
+grep -q "jamjob: stage 2 of 2 (relax), [0-9]* steps" cut.log || fail "no progress line: $(cat cut.log)"
 [ "$status" -eq 3 ] || fail "SIGTERM gave status $status, not 3: $(tail -3 cut.log)"
 [ -f cut/checkpoint.jobstate ] || fail "no checkpoint after SIGTERM"
 grep -q "run the same command to resume" cut.log || fail "no resume hint: $(tail -3 cut.log)"

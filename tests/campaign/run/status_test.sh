@@ -1,16 +1,18 @@
 #!/bin/bash
 # Watching a run: status lines carry a timestamp; jamcampaign --status STORE, read-only, reports a
-# running campaign (done, running, failed, remaining, throughput, time left), one stopped before
-# its end, and a complete one; a resumed job's wall time counts its earlier run.
+# running campaign (done, running, failed, remaining, throughput, time left, a job's live state),
+# one stopped before its end, one whose master was killed, and a complete one; a resumed job's
+# wall time counts its earlier run. The running campaign is one stopped inside a job by the test
+# hook, so that nothing depends on how fast the machine is.
 # Usage: status_test.sh BIN_FOLDER CAMPAIGN.json
 source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 status() { "$bin/jamcampaign" --status store.h5 > status.log 2>&1 || fail "--status failed: $(cat status.log)"; }
 
-"$bin/jamcampaign-mpirun" 2 "$campaign" --store store.h5 --status-seconds 0.2 \
-  --checkpoint-seconds 0.1 > run.log 2>&1 &
-leader=$!
-wait_for_checkpoint "store.h5"
-sleep 0.3
+# A process of the run is stopped inside a job by the test hook (scratch_run.sh's freeze_after):
+# the run is under way whatever the machine's speed, with the job's checkpoint and live state.
+freeze_after 300 store.frozen "$bin/jamcampaign-mpirun" 2 "$campaign" --store store.h5 \
+  --status-seconds 0.2 --checkpoint-seconds 0.1 > run.log 2>&1
+wait_for_freeze store.frozen || fail "the run ended before a job was under way: $(tail -3 run.log)"
 status
 cat status.log
 grep -q "running on 2 workers" status.log || fail "a running campaign not reported running"
@@ -19,12 +21,10 @@ grep -Eq "[0-9]+ done, [0-9]+ running, 0 failed, [0-9]+ remaining of 5 jobs" sta
 grep -q "running: job [0-9]* (.*) on rank [01] for" status.log || fail "no running job listed"
 grep -q "particle-steps/s per worker" status.log || fail "no throughput"
 grep -q " left" status.log || fail "no time left"
-# Each running job's live state, from its worker's live file (written every second here), in
-# the JSON status: polled while the run goes on, not timed.
-live=""
-while kill -0 "$leader" 2>/dev/null; do
-  "$bin/jamcampaign" --status store.h5 --format json > status.json 2> status.err || fail "--status --format json: $(cat status.err)"
-  live=$(/usr/bin/python3 -c '
+# The stopped job's live state, from its worker's live file, in the JSON status and the text.
+"$bin/jamcampaign" --status store.h5 --format json > status.json 2> status.err ||
+  fail "--status --format json: $(cat status.err)"
+live=$(/usr/bin/python3 -c '
 import json, sys
 d = json.load(open(sys.argv[1]))
 assert d["state"] == "running", d["state"]
@@ -35,13 +35,11 @@ for r in d["running"]:
         assert not missing, missing
         print(r["stage"], r["steps"])
         break' status.json) || fail "--status --format json: $(cat status.json)"
-  [ -n "$live" ] && break
-  sleep 0.2
-done
-[ -n "$live" ] || fail "no running job's live state appeared before the run ended"
+[ -n "$live" ] || fail "no running job's live state: $(cat status.json)"
 "$bin/jamcampaign" --status store.h5 | grep -q "running: .* eps_1 .* p' .* Z .* steps" ||
   fail "the text status shows no live state"
 kill -USR1 "$leader"
+continue_run
 wait "$leader"; code=$?
 [ "$code" -eq 3 ] || fail "the stopped run gave status $code, not 3"
 grep -Eq "^[0-9]{4}-[0-9]{2}-[0-9]{2} [0-9]{2}:[0-9]{2}:[0-9]{2} status: " run.log ||
@@ -69,13 +67,13 @@ d = json.load(sys.stdin)
 assert d["state"] == "complete" and d["done"] == 5 and d["running"] == [], d' ||
   fail "--status --format json of a complete store"
 # A master killed outright (kill -9) is reported gone at once, not "running" until it is silent.
-"$bin/jamcampaign-mpirun" 1 "$campaign" --store killed.h5 --status-seconds 0.2 \
-  --checkpoint-seconds 0.1 > killed-run.log 2>&1 &
-killed_leader=$!
-wait_for_checkpoint "killed.h5"
+freeze_after 300 killed.frozen "$bin/jamcampaign-mpirun" 1 "$campaign" --store killed.h5 \
+  --status-seconds 0.2 --checkpoint-seconds 0.1 > killed-run.log 2>&1
+wait_for_freeze killed.frozen || fail "the run to kill ended first: $(tail -3 killed-run.log)"
 master=$(/usr/bin/python3 -c 'import json; print(json.load(open("killed.h5.jobs/status.json"))["pid"])')
 kill -9 "$master"
-wait "$killed_leader" 2>/dev/null
+continue_run
+wait "$leader" 2>/dev/null
 "$bin/jamcampaign" --status killed.h5 > killed.log 2>&1
 grep -q "is gone: it was killed" killed.log || fail "a killed master not reported: $(cat killed.log)"
 "$bin/jamcampaign" --status nowhere.h5 > missing.log 2>&1; code=$?
