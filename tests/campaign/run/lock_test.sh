@@ -7,13 +7,13 @@
 source "$(dirname "$(realpath "$0")")/scratch_run.sh"
 fail() { [ -n "${first:-}" ] && kill -CONT "$first" 2>/dev/null; echo "FAIL: $*"; exit 1; }
 mkdir sub other
-"$jamcampaign" "$campaign" --store sub/real.h5 > first.log 2>&1 &
-first=$!
-for wait in $(seq 1 200); do [ -e sub/real.h5 ] && [ -e sub/real.h5.jobs/status.json ] && break; sleep 0.05; done
-[ -e sub/real.h5.jobs/status.json ] || fail "the first run made no store and no progress snapshot"
-# Held still (its lock held with it) while the other spellings try the store: a first run that
-# ends in between would let a second one find the campaign complete and prove nothing.
-kill -STOP "$first"
+# The first run is stopped inside a job by the test hook (its lock held with it) while the other
+# spellings try the store: a first run that ended in between would let a second one find the
+# campaign complete and prove nothing.
+freeze_after 300 first.frozen "$jamcampaign" "$campaign" --store sub/real.h5 > first.log 2>&1
+first=$leader
+wait_for_freeze first.frozen || fail "the first run ended before a job was under way: $(tail -3 first.log)"
+[ -e sub/real.h5.jobs/status.json ] || fail "the first run made no progress snapshot"
 ln -s sub/real.h5 link.h5
 ln -s ../sub other/folder-link
 for spelling in link.h5 other/../sub/real.h5 ./sub/./real.h5 other/folder-link/real.h5; do
