@@ -490,7 +490,7 @@ CampaignAnalysis read_campaign(const campaign::StoreReader& store) {
     a.systematic_errors =
         campaign::read_systematic_errors(store.campaign().at("systematic_errors"), store.path());
   }
-  std::set<double> rates;
+  std::set<double> rates, frictions;
   a.smallest_specimen = std::numeric_limits<std::int64_t>::max();
   for (const auto& stored : store.jobs()) {
     a.smallest_specimen = std::min(a.smallest_specimen, stored.grains);
@@ -515,6 +515,16 @@ CampaignAnalysis read_campaign(const campaign::StoreReader& store) {
     }
     ++a.done;
     const auto rows = store.rows(stored);
+    for (const auto& r : rows) {  // the friction in force while compressing or shearing
+      if (r.stage < 0 || static_cast<std::size_t>(r.stage) >= job.stages.size()) {
+        continue;
+      }
+      const auto& stage = job.stages[static_cast<std::size_t>(r.stage)];
+      const auto* iso = std::get_if<core::IsotropicStage>(&stage);
+      if ((iso && iso->strain_rate > 0.0) || std::holds_alternative<core::ShearStage>(stage)) {
+        frictions.insert(r.friction);
+      }
+    }
     // The role as stored with the job; a store from before roles were stored: the plan's.
     const campaign::JobRole role = stored.role.value_or(plan.jobs[stored.index].role);
     switch (role) {
@@ -537,6 +547,7 @@ CampaignAnalysis read_campaign(const campaign::StoreReader& store) {
     add_specimens(a, store, stored, role, job, rows);
   }
   a.loading_rates.assign(rates.begin(), rates.end());
+  a.loading_frictions.assign(frictions.begin(), frictions.end());
   if (a.pending > 0) {
     a.missing.push_back(std::to_string(a.pending) + " of " + std::to_string(a.jobs) +
                         " jobs not run yet: the answers cover the finished ones");
@@ -566,6 +577,10 @@ void merge(CampaignAnalysis& a, CampaignAnalysis&& other) {
   append(a.failures, other.failures);
   a.smallest_specimen = std::min(a.smallest_specimen, other.smallest_specimen);
   a.largest_specimen = std::max(a.largest_specimen, other.largest_specimen);
+  append(a.loading_frictions, other.loading_frictions);
+  std::sort(a.loading_frictions.begin(), a.loading_frictions.end());
+  a.loading_frictions.erase(std::unique(a.loading_frictions.begin(), a.loading_frictions.end()),
+                            a.loading_frictions.end());
   append(a.loading_rates, other.loading_rates);
   std::sort(a.loading_rates.begin(), a.loading_rates.end());
   a.loading_rates.erase(std::unique(a.loading_rates.begin(), a.loading_rates.end()),

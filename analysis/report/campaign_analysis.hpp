@@ -102,6 +102,8 @@ struct CampaignAnalysis {
   std::vector<std::string> failures;                         ///< "set index: reason"
   std::int64_t smallest_specimen = 0, largest_specimen = 0;  ///< grains
   std::vector<double> loading_rates;                         ///< distinct |rates| [1/s]
+  /// Distinct μ in force on the rows of compressions and shears (the paper's: 0.5).
+  std::vector<double> loading_frictions;
   /// The campaign file's expected bias of each answer (plan/systematic_errors.hpp); none stated:
   /// empty.
   campaign::SystematicErrors systematic_errors;

@@ -15,6 +15,8 @@ struct ReferenceCompression {
 inline constexpr std::array<ReferenceCompression, 2> reference_compressions = {
     {{0.5233, 0.5779}, {0.5762, 0.5924}}};
 
+/// The friction coefficient of the grains while compressed and sheared (μ = 0.5).
+inline constexpr double loading_friction = 0.5;
 /// The minimal jamming density φ_jm.
 inline constexpr double minimal_jamming_density = 0.575;
 /// The densest jamming density (the densest insertion's).

@@ -88,7 +88,8 @@ json campaign_json(const CampaignAnalysis& a) {
           {"pending", a.pending},
           {"failures", a.failures},
           {"grains", {a.smallest_specimen, a.largest_specimen}},
-          {"loading_rates", a.loading_rates}};
+          {"loading_rates", a.loading_rates},
+          {"loading_frictions", a.loading_frictions}};
 }
 
 json phi_jm_detail_json(const CampaignAnalysis& a) {
@@ -427,7 +428,19 @@ std::string report_markdown(const CampaignAnalysis& a, const std::vector<std::st
   for (const double r : a.loading_rates) {
     md << " " << value(r) << "/s";
   }
-  md << ". The paper: about 14 000 grains at 1/s.\n\n";
+  md << "; friction while loading μ =";
+  bool paper_friction = !a.loading_frictions.empty();
+  for (const double mu : a.loading_frictions) {
+    md << " " << value(mu);
+    paper_friction = paper_friction && mu == paper::loading_friction;
+  }
+  md << ". The paper: about 14 000 grains at 1/s, μ = " << paper::loading_friction << ".";
+  if (!a.loading_frictions.empty() && !paper_friction) {
+    md << " **This campaign loads at another friction than the paper: its values below are "
+          "compared with the paper's at μ = "
+       << paper::loading_friction << ".**";
+  }
+  md << "\n\n";
   md << "| quantity | paper | this campaign |\n|---|---|---|\n";
   jamming_rows(a, md);
   critical_state_rows(a, md);

@@ -77,9 +77,10 @@ core::InsertStage parse_insert(Fields f) {
   return s;
 }
 
-core::SetFrictionStage parse_set_friction(Fields f) {
+// Without its friction, a set_friction stage switches to the material's (by default 0.5).
+core::SetFrictionStage parse_set_friction(Fields f, double material_friction) {
   core::SetFrictionStage s;
-  s.friction = f.number("friction", s.friction, non_negative, "a friction coefficient >= 0");
+  s.friction = f.number("friction", material_friction, non_negative, "a friction coefficient >= 0");
   f.finish();
   return s;
 }
@@ -163,7 +164,8 @@ core::SaveStage parse_save(Fields f) {
   return s;
 }
 
-core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source) {
+core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source,
+                        const core::Material& material) {
   Fields outer(entry, path, source);
   static const std::string kinds = "insert, relax, set_friction, isotropic, shear or save";
   if (entry.size() != 1) {
@@ -178,7 +180,7 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
     return parse_relax(std::move(f), true);
   }
   if (kind == "set_friction") {
-    return parse_set_friction(std::move(f));
+    return parse_set_friction(std::move(f), material.friction);
   }
   if (kind == "isotropic") {
     return parse_isotropic(std::move(f));
@@ -272,6 +274,45 @@ void check_loading_rates(const Fields& top, const core::Job& job) {
   }
 }
 
+// A material.friction that the job states must be the friction of some loading stage: the
+// relax and set_friction stages set the friction, so a stated value they all replace before
+// every loading would be silently ignored (the campaign then reported as if at that friction).
+void check_material_friction(const Fields& top, const json& description, const core::Job& job) {
+  const bool stated = description.is_object() && description.contains("material") &&
+                      description["material"].is_object() &&
+                      description["material"].contains("friction");
+  if (!stated) {
+    return;
+  }
+  double friction = job.material.friction;
+  std::string set_by = "material.friction";
+  std::string first_loading;
+  for (std::size_t k = 0; k < job.stages.size(); ++k) {
+    const std::string at = "stages[" + std::to_string(k) + "]";
+    if (const auto* relax = std::get_if<core::RelaxStage>(&job.stages[k])) {
+      friction = relax->friction;
+      set_by = at + ".relax";
+    } else if (const auto* set = std::get_if<core::SetFrictionStage>(&job.stages[k])) {
+      friction = set->friction;
+      set_by = at + ".set_friction";
+    } else if (std::holds_alternative<core::IsotropicStage>(job.stages[k]) ||
+               std::holds_alternative<core::ShearStage>(job.stages[k])) {
+      if (friction == job.material.friction) {
+        return;
+      }
+      if (first_loading.empty()) {
+        first_loading = at + " runs at " + std::to_string(friction) + ", set by " + set_by;
+      }
+    }
+  }
+  if (!first_loading.empty()) {
+    top.fail(top.at("material.friction"),
+             "a friction some loading stage runs at (" + first_loading +
+                 "): the relax and set_friction stages set the friction, and a set_friction "
+                 "without its own takes material.friction; set the stages' friction instead");
+  }
+}
+
 // The stages, with save names unique within the job.
 void parse_stages(Fields& top, core::Job& job) {
   const json& stages = top.required("stages", "a non-empty array of stages");
@@ -281,7 +322,7 @@ void parse_stages(Fields& top, core::Job& job) {
   std::map<std::string, std::size_t> saved;  // save name -> its stage
   for (std::size_t k = 0; k < stages.size(); ++k) {
     const std::string at = top.at("stages[" + std::to_string(k) + "]");
-    job.stages.push_back(parse_stage(stages[k], at, top.source()));
+    job.stages.push_back(parse_stage(stages[k], at, top.source(), job.material));
     if (const auto* save = std::get_if<core::SaveStage>(&job.stages.back())) {
       const auto [first, fresh] = saved.emplace(save->name, k);
       if (!fresh) {
@@ -301,6 +342,7 @@ core::Job parse_job(const json& description, const std::string& source) {
   parse_settings(top, job);
   parse_stages(top, job);
   check_loading_rates(top, job);
+  check_material_friction(top, description, job);
   top.finish();
   return job;
 }

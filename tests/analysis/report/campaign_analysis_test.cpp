@@ -57,6 +57,7 @@ TEST(CampaignAnalysis, ReportHasEveryContractKey) {
   EXPECT_TRUE(r["lade_duncan"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["matsuoka_nakai"].contains("rms_radial_residual"));
   EXPECT_TRUE(r["critical_state_line"].contains("form"));
+  EXPECT_EQ(r["campaign"]["loading_frictions"], nlohmann::json::array({0.5}));
   // Both dense specimens reached their target pressure.
   EXPECT_TRUE(r["specimens_short_of_target"].empty()) << r["specimens_short_of_target"];
 
@@ -125,6 +126,27 @@ TEST(CampaignAnalysis, ASpecimenThatNeverReachedItsTargetPressureIsNamedNotTaken
   EXPECT_NE(
       r["specimens_short_of_target"][0].get<std::string>().find("not the state its set asked for"),
       std::string::npos);
+  fs::remove_all(folder);
+}
+
+TEST(CampaignAnalysis, AFrictionOtherThanThePapersIsNamedBesideIt) {
+  // The compression and dense sets loaded at mu = 0.3 instead of 0.5 (the shear job not run).
+  const fs::path folder = fs::temp_directory_path() / "campaign_analysis_test_friction";
+  const campaign::StoreReader store(make_tiny_store(folder, {4}, [](nlohmann::json& c) {
+    for (const int set : {0, 1}) {
+      c["sets"][set]["stages"][2]["set_friction"]["friction"] = 0.3;
+      c["sets"][set]["stages"][3]["relax"]["friction"] = 0.3;
+    }
+  }));
+  const CampaignAnalysis a = analyse_campaign(store);
+  EXPECT_EQ(a.loading_frictions, std::vector<double>{0.3});
+  write_report_files(a, folder / "out", {});
+  std::ifstream in(folder / "out" / "report.md");
+  const std::string md(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(md.find("friction while loading μ = 0.3. The paper: about 14 000 grains at 1/s, μ = "
+                    "0.5. **This campaign loads at another friction than the paper"),
+            std::string::npos)
+      << md.substr(0, 600);
   fs::remove_all(folder);
 }
 

@@ -19,7 +19,7 @@ namespace {
 
 json valid_job() {
   return json::parse(R"({
-    "material": {"friction": 0.0, "normal_damping": 0.2},
+    "material": {"friction": 0.5, "normal_damping": 0.2},
     "time_step": {"safety_factor": 0.15},
     "recording": {"strain_interval": 5e-4},
     "stages": [
@@ -52,7 +52,7 @@ TEST(JobJson, AValidJobParsesToItsStages) {
   EXPECT_TRUE(isotropic.relax_after);
   EXPECT_EQ(std::get<jam::core::ShearStage>(job.stages[4]).b, 0.5);
   EXPECT_EQ(std::get<jam::core::SaveStage>(job.stages[5]).name, "critical");
-  EXPECT_EQ(job.material.friction, 0.0);
+  EXPECT_EQ(job.material.friction, 0.5);
   EXPECT_EQ(job.material.young_modulus, 0.5e9);  // default from SPEC §1
   EXPECT_EQ(job.options.safety_factor, 0.15);
   EXPECT_EQ(job.recording.strain_interval, 5e-4);
@@ -165,6 +165,29 @@ TEST(JobJson, ALoadingRateIsJudgedByItsStrainPerTimeStep) {
   EXPECT_EQ(error_of(fast), "");
   fast["stages"][4]["shear"]["axial_rate"] = 600.0;  // 1.2e-3 lateral per step
   EXPECT_NE(error_of(fast).find("stages[4].shear.axial_rate"), std::string::npos);
+}
+
+TEST(JobJson, AStatedMaterialFrictionMustBeTheFrictionOfSomeLoading) {
+  // valid_job() relaxes at 0, sets 0.5 and loads at 0.5 (its material's friction): a stated
+  // 0.3 would act nowhere.
+  json ignored = valid_job();
+  ignored["material"]["friction"] = 0.3;
+  const std::string message = error_of(ignored);
+  EXPECT_NE(message.find("job.json: material.friction: expected a friction some loading stage "
+                         "runs at (stages[3] runs at 0.500000, set by stages[2].set_friction)"),
+            std::string::npos)
+      << message;
+  // A set_friction without its own friction takes the material's: the loading runs at 0.3.
+  ignored["stages"][2]["set_friction"].erase("friction");
+  EXPECT_EQ(error_of(ignored), "");
+  const jam::core::Job job = parse_job(ignored, "job.json");
+  EXPECT_EQ(std::get<jam::core::SetFrictionStage>(job.stages[2]).friction, 0.3);
+  // Not stated, the material's friction is 0.5 and so is a bare set_friction's.
+  json plain = valid_job();
+  plain["material"].erase("friction");
+  plain["stages"][2]["set_friction"].erase("friction");
+  EXPECT_EQ(std::get<jam::core::SetFrictionStage>(parse_job(plain, "job.json").stages[2]).friction,
+            0.5);
 }
 
 TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {

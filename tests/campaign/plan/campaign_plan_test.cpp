@@ -176,6 +176,7 @@ TEST(CampaignPlan, FromChoosesDistinctSourcesReproducibly) {
 TEST(CampaignPlan, DefaultsAndSetOverridesReachTheJob) {
   json set = compression_set();
   set["material"] = {{"friction", 0.3}};
+  set["stages"][1]["relax"]["friction"] = 0.3;  // a stated friction some loading runs at
   json campaign = campaign_with(json::array({set}));
   campaign["defaults"] = {{"material", {{"density", 2000.0}}},
                           {"recording", {{"strain_interval", 5e-4}}}};
@@ -183,6 +184,18 @@ TEST(CampaignPlan, DefaultsAndSetOverridesReachTheJob) {
   EXPECT_DOUBLE_EQ(plan.jobs[0].job.material.density, 2000.0);
   EXPECT_DOUBLE_EQ(plan.jobs[0].job.material.friction, 0.3);
   EXPECT_DOUBLE_EQ(plan.jobs[0].job.recording.strain_interval, 5e-4);
+}
+
+TEST(CampaignPlan, ADefaultMaterialFrictionThatNoLoadingRunsAtIsRefusedWithTheSet) {
+  // defaults.material.friction: 0.3 while the set relaxes at 0 and compresses at 0.
+  json campaign = campaign_with(json::array({compression_set()}));
+  campaign["defaults"] = {{"material", {{"friction", 0.3}}}};
+  const std::string message = error_of(campaign);
+  EXPECT_NE(message.find("set compression, job 0): material.friction: expected a friction some "
+                         "loading stage runs at (stages[2] runs at 0.000000, set by "
+                         "stages[1].relax)"),
+            std::string::npos)
+      << message;
 }
 
 TEST(CampaignPlan, ErrorsNameFileAndPath) {
