@@ -313,24 +313,28 @@ void check_material_friction(const Fields& top, const json& description, const c
   }
 }
 
-// The stages, with save names unique within the job.
-void parse_stages(Fields& top, core::Job& job) {
+// The stages, with save names unique within the job; the error of each stage is kept in errors
+// and the next stage read (a stage in error is left out of job.stages).
+void parse_stages(Fields& top, core::Job& job, SpecErrors& errors) {
   const json& stages = top.required("stages", "a non-empty array of stages");
   if (!stages.is_array() || stages.empty()) {
     top.fail(top.at("stages"), "a non-empty array of stages");
   }
   std::map<std::string, std::size_t> saved;  // save name -> its stage
   for (std::size_t k = 0; k < stages.size(); ++k) {
-    const std::string at = top.at("stages[" + std::to_string(k) + "]");
-    job.stages.push_back(parse_stage(stages[k], at, top.source(), job.material));
-    if (const auto* save = std::get_if<core::SaveStage>(&job.stages.back())) {
-      const auto [first, fresh] = saved.emplace(save->name, k);
-      if (!fresh) {
-        top.fail(at + ".save.name", "a name no other save stage of the job uses (\"" + save->name +
-                                        "\" is saved by stages[" + std::to_string(first->second) +
-                                        "] already)");
+    errors.attempt([&] {
+      const std::string at = top.at("stages[" + std::to_string(k) + "]");
+      const core::Stage stage = parse_stage(stages[k], at, top.source(), job.material);
+      if (const auto* save = std::get_if<core::SaveStage>(&stage)) {
+        const auto [first, fresh] = saved.emplace(save->name, k);
+        if (!fresh) {
+          top.fail(at + ".save.name", "a name no other save stage of the job uses (\"" +
+                                          save->name + "\" is saved by stages[" +
+                                          std::to_string(first->second) + "] already)");
+        }
       }
-    }
+      job.stages.push_back(stage);
+    });
   }
 }
 
@@ -339,11 +343,15 @@ void parse_stages(Fields& top, core::Job& job) {
 core::Job parse_job(const json& description, const std::string& source) {
   Fields top(description, "", source);
   core::Job job;
-  parse_settings(top, job);
-  parse_stages(top, job);
-  check_loading_rates(top, job);
-  check_material_friction(top, description, job);
-  top.finish();
+  SpecErrors errors;  // every stage's and the settings' errors at once
+  errors.attempt([&] { parse_settings(top, job); });
+  errors.attempt([&] { parse_stages(top, job, errors); });
+  errors.attempt([&] { top.finish(); });
+  if (errors.empty()) {  // what needs the whole job as it was written
+    errors.attempt([&] { check_loading_rates(top, job); });
+    errors.attempt([&] { check_material_friction(top, description, job); });
+  }
+  errors.throw_if_any();
   return job;
 }
 

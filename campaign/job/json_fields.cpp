@@ -6,6 +6,7 @@
 #include <numeric>
 #include <optional>
 #include <regex>
+#include <sstream>
 #include <vector>
 
 namespace jam::campaign {
@@ -21,6 +22,41 @@ JsonFields::JsonFields(const json& object, std::string path, const std::string& 
 
 void JsonFields::fail(const std::string& at, const std::string& expected) const {
   throw SpecError(source_ + ": " + (at.empty() ? "(top level)" : at) + ": expected " + expected);
+}
+
+bool SpecErrors::attempt(const std::function<void()>& read) {
+  try {
+    read();
+    return true;
+  } catch (const SpecError& e) {
+    static const std::regex more(R"(^\(and ([0-9]+) more errors?\)$)");
+    std::istringstream lines(e.what());
+    for (std::string line; std::getline(lines, line);) {
+      std::smatch count;
+      if (std::regex_match(line, count, more)) {  // an inner reader's own limit
+        hidden_ += std::stoul(count[1].str());
+      } else if (!line.empty()) {
+        lines_.push_back(line);
+      }
+    }
+    return false;
+  }
+}
+
+void SpecErrors::throw_if_any() const {
+  if (lines_.empty()) {
+    return;
+  }
+  std::string message;
+  for (std::size_t k = 0; k < std::min(lines_.size(), kMostSpecErrors); ++k) {
+    message += (k ? "\n" : "") + lines_[k];
+  }
+  const std::size_t more =
+      hidden_ + (lines_.size() > kMostSpecErrors ? lines_.size() - kMostSpecErrors : 0);
+  if (more > 0) {
+    message += "\n(and " + std::to_string(more) + (more == 1 ? " more error)" : " more errors)");
+  }
+  throw SpecError(message);
 }
 
 const json* JsonFields::take(const std::string& key) {

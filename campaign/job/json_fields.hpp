@@ -11,6 +11,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace jam::campaign {
 
@@ -73,6 +74,24 @@ class JsonFields {
   std::string path_;
   const std::string& source_;
   std::set<std::string> known_;
+};
+
+/// The errors of one file, gathered so that a run reports all of them (one per stage, set or
+/// settings object, up to kMostSpecErrors lines) instead of the first alone.
+class SpecErrors {
+ public:
+  static constexpr std::size_t kMostSpecErrors = 20;
+
+  /// Runs read(); a SpecError it throws is kept (its lines), and false returned.
+  bool attempt(const std::function<void()>& read);
+  bool empty() const { return lines_.empty(); }
+  /// Throws one SpecError with every line kept, one per line (beyond kMostSpecErrors, how many
+  /// more), when there is any.
+  void throw_if_any() const;
+
+ private:
+  std::vector<std::string> lines_;
+  std::size_t hidden_ = 0;  ///< errors an inner reader left out beyond its own limit
 };
 
 /// The edit distance (insertions, deletions, substitutions) between two keys.

@@ -279,10 +279,11 @@ CampaignSpec parse_campaign(const json& campaign, const std::string& source, Cam
     plan.seed = seed->get<std::uint64_t>();
   }
   CampaignSpec spec;
+  SpecErrors spec_errors;  // the defaults' and every set's first error at once
   if (const json* defaults = top.optional("defaults")) {
     spec.defaults = *defaults;
     if (!has_placeholder(spec.defaults)) {  // with placeholders: checked in each job
-      check_job_settings(spec.defaults, "defaults", source);
+      spec_errors.attempt([&] { check_job_settings(spec.defaults, "defaults", source); });
     }
   }
   if (const json* errors = top.optional("systematic_errors")) {
@@ -296,14 +297,18 @@ CampaignSpec parse_campaign(const json& campaign, const std::string& source, Cam
   if (!sets || !sets->is_array() || sets->empty()) {
     top.fail("sets", "a non-empty array of job sets");
   }
-  top.finish();
+  spec_errors.attempt([&] { top.finish(); });
   for (std::size_t k = 0; k < sets->size(); ++k) {
-    spec.sets.push_back(parse_set((*sets)[k], "sets[" + std::to_string(k) + "]", source));
-    if (!spec.set_by_name.emplace(spec.sets.back().name, k).second) {
-      top.fail(JsonFields::join(spec.sets.back().path, "name"),
-               "a unique set name (\"" + spec.sets.back().name + "\" is used twice)");
-    }
+    spec_errors.attempt([&] {
+      SetSpec set = parse_set((*sets)[k], "sets[" + std::to_string(k) + "]", source);
+      if (!spec.set_by_name.emplace(set.name, spec.sets.size()).second) {
+        top.fail(JsonFields::join(set.path, "name"),
+                 "a unique set name (\"" + set.name + "\" is used twice)");
+      }
+      spec.sets.push_back(std::move(set));
+    });
   }
+  spec_errors.throw_if_any();
   return spec;
 }
 
@@ -566,22 +571,36 @@ void build_job(Building& b, CampaignPlan& plan, const SetSpec& s, std::size_t k,
 }
 
 // Builds the jobs of every set in dependency order (they are numbered in the file's order).
+// Each set's first error is kept and the next set built (a set from one in error is skipped:
+// its specimens do not exist); all of them are thrown at the end.
 void build_jobs(Building& b, CampaignPlan& plan, const std::vector<std::size_t>& order) {
+  SpecErrors errors;
+  std::set<std::string> in_error;
   for (const std::size_t k : order) {
     const SetSpec& s = b.spec.sets[k];
-    plan.sets[k].name = s.name;
-    plan.sets[k].description = s.description;
-    std::set<std::string> used;
-    for (std::size_t j = 0; j < b.counts.counts[k]; ++j) {
-      build_job(b, plan, s, k, j, used);
+    if (!s.from_set.empty() && in_error.contains(s.from_set)) {
+      in_error.insert(s.name);
+      continue;
     }
-    for (const auto& p : s.parameters) {
-      if (!used.contains(p.name)) {
-        b.check.fail(s.path + ".parameters." + p.name,
-                     "a parameter the stages use (\"$" + p.name + "\" appears nowhere)");
+    const bool built = errors.attempt([&] {
+      plan.sets[k].name = s.name;
+      plan.sets[k].description = s.description;
+      std::set<std::string> used;
+      for (std::size_t j = 0; j < b.counts.counts[k]; ++j) {
+        build_job(b, plan, s, k, j, used);
       }
+      for (const auto& p : s.parameters) {
+        if (!used.contains(p.name)) {
+          b.check.fail(s.path + ".parameters." + p.name,
+                       "a parameter the stages use (\"$" + p.name + "\" appears nowhere)");
+        }
+      }
+    });
+    if (!built) {
+      in_error.insert(s.name);
     }
   }
+  errors.throw_if_any();
 }
 
 // The campaign as hashed and stored: the file's JSON without "$schema" (which names the schema

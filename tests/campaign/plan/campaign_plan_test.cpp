@@ -198,6 +198,37 @@ TEST(CampaignPlan, ADefaultMaterialFrictionThatNoLoadingRunsAtIsRefusedWithTheSe
       << message;
 }
 
+TEST(CampaignPlan, EveryErrorOfAFileIsReportedInOneRun) {
+  // Two sets in error (a bad count, a misspelt key in a stage and a bad rate in another) and a
+  // misspelt top-level key: one message with a line for each.
+  json bad_count = compression_set();
+  bad_count["name"] = "first";
+  bad_count["count"] = 0;
+  json bad_stages = compression_set();
+  bad_stages["name"] = "second";
+  bad_stages["stages"][1]["relax"]["frction"] = 0.1;
+  bad_stages["stages"][2]["isotropic"]["strain_rate"] = 0.0;
+  json campaign = campaign_with(json::array({bad_count, bad_stages}));
+  campaign["sed"] = 1;
+  std::string message = error_of(campaign);
+  EXPECT_NE(message.find("c.json: sed: expected no such field"), std::string::npos) << message;
+  EXPECT_NE(message.find("sets[0].count"), std::string::npos) << message;
+  // The set's stage errors come once the sets parse: fix the first two, see both stage errors.
+  campaign.erase("sed");
+  campaign["sets"][0]["count"] = 2;
+  message = error_of(campaign);
+  EXPECT_NE(message.find("stages[1].relax.frction"), std::string::npos) << message;
+  EXPECT_NE(message.find("stages[2].isotropic.strain_rate"), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  // More errors than the limit: the first ones, then how many more.
+  json many = compression_set();
+  for (int k = 0; k < 30; ++k) {
+    many["stages"].push_back(json{{"shake", json::object()}});
+  }
+  message = error_of(campaign_with(json::array({many})));
+  EXPECT_NE(message.find("(and 10 more errors)"), std::string::npos) << message;
+}
+
 TEST(CampaignPlan, ErrorsNameFileAndPath) {
   json set = compression_set();
   json campaign = campaign_with(json::array({set}));
