@@ -105,7 +105,7 @@ OutputRun start_output(const std::string& out) {
 // Once every file is written: removes the earlier analysis's files this one did not write again
 // and that are still as written, and lists this analysis's files.
 void finish_output(const OutputRun& run) {
-  const auto earlier = jam::analysis::earlier_output(run.out, run.earlier, run.since);
+  const auto earlier = jam::analysis::earlier_output(run.out, run.earlier);
   const auto removed = jam::analysis::remove_earlier_output(run.out, earlier);
   jam::analysis::write_output_manifest(run.out, run.since);
   if (!removed.empty()) {
@@ -128,7 +128,7 @@ void write_output(const std::string& out, Write write) {
     write();
   } catch (const std::exception& e) {
     try {
-      const auto earlier = jam::analysis::earlier_output(run.out, run.earlier, run.since);
+      const auto earlier = jam::analysis::earlier_output(run.out, run.earlier);
       jam::analysis::write_output_manifest(run.out, run.since, earlier.unchanged);
     } catch (const std::exception&) {  // the manifest listing the earlier files stays
     }

@@ -1,5 +1,7 @@
 #include "report/output_manifest.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
 #include <cinttypes>
@@ -56,6 +58,19 @@ bool reached_without_links(const fs::path& folder, const fs::path& relative) {
     }
   }
   return true;
+}
+
+// The regular file at path as (device, inode, size, modification time in ns), without following
+// a link; none when it is not a regular file.
+std::optional<std::array<std::int64_t, 4>> identity_of(const fs::path& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    return std::nullopt;
+  }
+  return std::array<std::int64_t, 4>{
+      static_cast<std::int64_t>(st.st_dev), static_cast<std::int64_t>(st.st_ino),
+      static_cast<std::int64_t>(st.st_size),
+      static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec};
 }
 
 // Whether the file starts with the HDF5 signature.
@@ -116,7 +131,7 @@ void prepare_output_folder(const fs::path& folder) {
         continue;
       }
       const fs::path store = at.parent_path() / name.substr(0, name.size() - 5);
-      if (fs::exists(store)) {
+      if (is_hdf5(store)) {
         throw std::runtime_error(folder.string() + ": --out lies inside " + at.string() +
                                  ", the job folder of the store " + store.string() +
                                  ", which the campaign removes when it completes");
@@ -162,6 +177,7 @@ std::vector<ListedFile> read_output_manifest(const fs::path& folder) {
       file.size = 0;
       file.checksum.clear();
     }
+    file.found = identity_of(folder / file.name);
     listed.push_back(file);
   }
   return listed;
@@ -173,8 +189,7 @@ fs::file_time_type open_output_manifest(const fs::path& folder,
   return fs::last_write_time(folder / manifest_name);
 }
 
-EarlierOutput earlier_output(const fs::path& folder, const std::vector<ListedFile>& earlier,
-                             fs::file_time_type since) {
+EarlierOutput earlier_output(const fs::path& folder, const std::vector<ListedFile>& earlier) {
   EarlierOutput out;
   for (const ListedFile& listed : earlier) {
     const fs::path entry(listed.name);
@@ -184,13 +199,13 @@ EarlierOutput earlier_output(const fs::path& folder, const std::vector<ListedFil
       out.left.push_back(listed.name + " (not a place jamanalyze writes to)");
       continue;
     }
-    if (!fs::is_regular_file(fs::symlink_status(file, error)) ||
-        fs::last_write_time(file, error) >= since) {
-      continue;  // gone already, or this analysis's own now
+    const auto now = identity_of(file);
+    if (!now || now != listed.found) {
+      continue;  // gone already, or written by this analysis since it read the manifest
     }
     if (listed.verified) {
-      const auto now = checksum(file);
-      if (fs::file_size(file, error) != listed.size || !now || hex(*now) != listed.checksum) {
+      const auto sum = checksum(file);
+      if (fs::file_size(file, error) != listed.size || !sum || hex(*sum) != listed.checksum) {
         out.left.push_back(listed.name + " (changed since jamanalyze wrote it)");
         continue;
       }
@@ -246,7 +261,7 @@ void write_output_manifest(const fs::path& folder, fs::file_time_type since,
     if (!sum || !reached_without_links(folder, relative)) {
       continue;
     }
-    files.push_back({relative.string(), true, fs::file_size(path, error), hex(*sum)});
+    files.push_back({relative.string(), true, fs::file_size(path, error), hex(*sum), std::nullopt});
   }
   std::sort(files.begin(), files.end(),
             [](const ListedFile& x, const ListedFile& y) { return x.name < y.name; });

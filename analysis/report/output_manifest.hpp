@@ -7,8 +7,10 @@
 /// without a symbolic link, is removed, and only once the new analysis has written all of its
 /// own (an analysis that fails, on a full disk say, removes nothing).
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,13 @@ struct ListedFile {
   bool verified = false;  ///< size and checksum given
   std::uintmax_t size = 0;
   std::string checksum;  ///< 16 hexadecimal digits
+  /// The file as read_output_manifest found it (device, inode, size, modification time in ns),
+  /// empty when it was not a regular file then: a later write replaces the inode (every output
+  /// is written to a temporary file and renamed) or at least the time, whatever the clock does.
+  std::optional<std::array<std::int64_t, 4>> found;
 };
 
-/// The files folder's manifest lists; none without a manifest.
+/// The files folder's manifest lists, each as it is now; none without a manifest.
 std::vector<ListedFile> read_output_manifest(const std::filesystem::path& folder);
 
 /// Rewrites folder's manifest listing earlier (so that an analysis that stops half way still
@@ -48,17 +54,17 @@ std::vector<ListedFile> read_output_manifest(const std::filesystem::path& folder
 std::filesystem::file_time_type open_output_manifest(const std::filesystem::path& folder,
                                                      const std::vector<ListedFile>& earlier);
 
-/// The earlier files that this analysis has not written again (last written before since) and
-/// that are still as written: size and checksum equal to the listed ones (an entry without
-/// them: a regular file), at an output location, reached from folder without a symbolic link.
-/// The others are named in left, each with the reason, unless gone or written again.
+/// The earlier files that this analysis has not written again (still the file
+/// read_output_manifest found) and that are still as written: size and checksum equal to the
+/// listed ones (an entry without them: a regular file), at an output location, reached from
+/// folder without a symbolic link. The others are named in left, each with the reason, unless
+/// gone or written again.
 struct EarlierOutput {
   std::vector<ListedFile> unchanged;
   std::vector<std::string> left;  ///< listed files not to remove, each with the reason
 };
 EarlierOutput earlier_output(const std::filesystem::path& folder,
-                             const std::vector<ListedFile>& earlier,
-                             std::filesystem::file_time_type since);
+                             const std::vector<ListedFile>& earlier);
 
 /// Removes the unchanged earlier files (earlier_output's) once this analysis has written its
 /// own, then the folders those removals left empty; returns their names. Nothing else is removed.

@@ -115,8 +115,14 @@ Prepared prepare(const std::string& job_path, const std::string& start_path,
     jam::core::JobState state;
     try {
       state = jam::core::read_job_state_file(checkpoint_path);
-    } catch (const std::runtime_error& e) {  // damaged or cut short: no rerun can resume it
-      throw std::invalid_argument(std::string(e.what()) +
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      if (what.find("damaged state file") == std::string::npos &&
+          what.find("truncated state file") == std::string::npos) {
+        throw;  // unreadable for another reason (permissions, a newer version): no advice to remove
+      }
+      // Damaged or cut short: no rerun can resume it.
+      throw std::invalid_argument(what +
                                   "; it cannot resume the job: remove it to run the job from its "
                                   "beginning (rm '" +
                                   checkpoint_path + "'), or give another --checkpoint");

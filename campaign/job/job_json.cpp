@@ -21,6 +21,20 @@ const auto positive = [](double x) { return x > 0.0; };
 const auto non_negative = [](double x) { return x >= 0.0; };
 const auto unit_damping = [](double x) { return x >= 0.0 && x < 1.0; };
 
+// A stage looks at its step limit only at its checks: a max_steps that is not a multiple of
+// check_interval would run on to the next check (max_steps 10 ran 1000 steps), so it is refused.
+void check_step_limit(const Fields& f, std::int64_t max_steps, std::int64_t check_interval) {
+  if (max_steps % check_interval == 0) {
+    return;
+  }
+  const std::int64_t runs = (max_steps / check_interval + 1) * check_interval;
+  f.fail(f.at(f.has("max_steps") ? "max_steps" : "check_interval"),
+         "a max_steps that is a multiple of check_interval (max_steps " +
+             std::to_string(max_steps) + ", check_interval " + std::to_string(check_interval) +
+             "): the limit is looked at in each check, so the stage would run " +
+             std::to_string(runs) + " steps; set check_interval to a divisor of max_steps");
+}
+
 core::Material parse_material(Fields f) {
   core::Material m;
   core::Material::visit_ranges(
@@ -58,6 +72,7 @@ core::RelaxStage parse_relax(Fields f, bool with_friction) {
                                       "a positive rms speed per diameter [1/s]");
   r.check_interval = f.integer("check_interval", r.check_interval, 1, "an integer >= 1 [steps]");
   r.max_steps = f.integer("max_steps", r.max_steps, 1, "an integer >= 1 [steps]");
+  check_step_limit(f, r.max_steps, r.check_interval);
   r.large_overlap = f.number("large_overlap", r.large_overlap, positive,
                              "a positive fraction of the contact distance");
   r.displacement_cap = f.number("displacement_cap", r.displacement_cap, positive,
@@ -77,10 +92,9 @@ core::InsertStage parse_insert(Fields f) {
   return s;
 }
 
-// Without its friction, a set_friction stage switches to the material's (by default 0.5).
-core::SetFrictionStage parse_set_friction(Fields f, double material_friction) {
+core::SetFrictionStage parse_set_friction(Fields f) {
   core::SetFrictionStage s;
-  s.friction = f.number("friction", material_friction, non_negative, "a friction coefficient >= 0");
+  s.friction = f.number("friction", s.friction, non_negative, "a friction coefficient >= 0");
   f.finish();
   return s;
 }
@@ -111,6 +125,7 @@ core::IsotropicStage parse_isotropic(Fields f) {
   }
   s.check_interval = f.integer("check_interval", s.check_interval, 1, "an integer >= 1 [steps]");
   s.max_steps = f.integer("max_steps", s.max_steps, 1, "an integer >= 1 [steps]");
+  check_step_limit(f, s.max_steps, s.check_interval);
   if (f.has("relax_after")) {
     s.relax_after = true;
     s.relax = parse_relax(f.object("relax_after"), false);
@@ -164,8 +179,7 @@ core::SaveStage parse_save(Fields f) {
   return s;
 }
 
-core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source,
-                        const core::Material& material) {
+core::Stage parse_stage(const json& entry, const std::string& path, const std::string& source) {
   Fields outer(entry, path, source);
   static const std::string kinds = "insert, relax, set_friction, isotropic, shear or save";
   if (entry.size() != 1) {
@@ -180,7 +194,7 @@ core::Stage parse_stage(const json& entry, const std::string& path, const std::s
     return parse_relax(std::move(f), true);
   }
   if (kind == "set_friction") {
-    return parse_set_friction(std::move(f), material.friction);
+    return parse_set_friction(std::move(f));
   }
   if (kind == "isotropic") {
     return parse_isotropic(std::move(f));
@@ -226,8 +240,10 @@ void parse_settings(Fields& top, core::Job& job) {
 }
 
 // Quasi-static loading strains the cell by far less than this per time step (the paper's 1/s
-// at the default material and step: 1.5e-7; the quick campaign's 100/s: 1.5e-5).
-constexpr double kLargestStrainPerStep = 1e-3;
+// at the default material and step: 1.5e-7; the quick campaign's 100/s: 1.5e-5); the stability
+// study's 1e4/s (1.5e-3 per step) still ends with named outcomes. A tiny young_modulus or a
+// huge rate gives percents per step and fails later with an unrelated cause.
+constexpr double kLargestStrainPerStep = 1e-2;
 
 // The largest time step the job can take [s]: its fixed step, or the safety factor times the
 // frictionless stable limit of two grains of material.diameter (contacts only lower it).
@@ -274,14 +290,17 @@ void check_loading_rates(const Fields& top, const core::Job& job) {
   }
 }
 
-// A material.friction that the job states must be the friction of some loading stage: the
-// relax and set_friction stages set the friction, so a stated value they all replace before
-// every loading would be silently ignored (the campaign then reported as if at that friction).
+// A material.friction that the job states must be the friction of some compression or shear:
+// the relax and set_friction stages set the friction, so a stated value they all replace before
+// every loading would be silently ignored (and the campaign reported as if at that friction).
+// Judged for a job that inserts its grains; one that starts from a specimen starts at its
+// friction, which the description does not say.
 void check_material_friction(const Fields& top, const json& description, const core::Job& job) {
   const bool stated = description.is_object() && description.contains("material") &&
                       description["material"].is_object() &&
                       description["material"].contains("friction");
-  if (!stated) {
+  if (!stated || job.stages.empty() ||
+      !std::holds_alternative<core::InsertStage>(job.stages.front())) {
     return;
   }
   double friction = job.material.friction;
@@ -289,13 +308,14 @@ void check_material_friction(const Fields& top, const json& description, const c
   std::string first_loading;
   for (std::size_t k = 0; k < job.stages.size(); ++k) {
     const std::string at = "stages[" + std::to_string(k) + "]";
+    const auto* iso = std::get_if<core::IsotropicStage>(&job.stages[k]);
     if (const auto* relax = std::get_if<core::RelaxStage>(&job.stages[k])) {
       friction = relax->friction;
       set_by = at + ".relax";
     } else if (const auto* set = std::get_if<core::SetFrictionStage>(&job.stages[k])) {
       friction = set->friction;
       set_by = at + ".set_friction";
-    } else if (std::holds_alternative<core::IsotropicStage>(job.stages[k]) ||
+    } else if ((iso && iso->strain_rate > 0.0) ||
                std::holds_alternative<core::ShearStage>(job.stages[k])) {
       if (friction == job.material.friction) {
         return;
@@ -307,9 +327,9 @@ void check_material_friction(const Fields& top, const json& description, const c
   }
   if (!first_loading.empty()) {
     top.fail(top.at("material.friction"),
-             "a friction some loading stage runs at (" + first_loading +
-                 "): the relax and set_friction stages set the friction, and a set_friction "
-                 "without its own takes material.friction; set the stages' friction instead");
+             "a friction some compression or shear runs at (" + first_loading +
+                 "): the relax and set_friction stages set the friction (a set_friction without "
+                 "its own sets 0.5); set theirs instead");
   }
 }
 
@@ -324,7 +344,7 @@ void parse_stages(Fields& top, core::Job& job, SpecErrors& errors) {
   for (std::size_t k = 0; k < stages.size(); ++k) {
     errors.attempt([&] {
       const std::string at = top.at("stages[" + std::to_string(k) + "]");
-      const core::Stage stage = parse_stage(stages[k], at, top.source(), job.material);
+      const core::Stage stage = parse_stage(stages[k], at, top.source());
       if (const auto* save = std::get_if<core::SaveStage>(&stage)) {
         const auto [first, fresh] = saved.emplace(save->name, k);
         if (!fresh) {
@@ -344,9 +364,11 @@ core::Job parse_job(const json& description, const std::string& source) {
   Fields top(description, "", source);
   core::Job job;
   SpecErrors errors;  // every stage's and the settings' errors at once
-  errors.attempt([&] { parse_settings(top, job); });
+  const bool settings = errors.attempt([&] { parse_settings(top, job); });
   errors.attempt([&] { parse_stages(top, job, errors); });
-  errors.attempt([&] { top.finish(); });
+  if (settings) {  // settings in error leave some of their keys unread: not unknown keys
+    errors.attempt([&] { top.finish(); });
+  }
   if (errors.empty()) {  // what needs the whole job as it was written
     errors.attempt([&] { check_loading_rates(top, job); });
     errors.attempt([&] { check_material_friction(top, description, job); });

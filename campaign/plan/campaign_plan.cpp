@@ -295,7 +295,9 @@ CampaignSpec parse_campaign(const json& campaign, const std::string& source, Cam
   }
   const json* sets = top.optional("sets");
   if (!sets || !sets->is_array() || sets->empty()) {
-    top.fail("sets", "a non-empty array of job sets");
+    spec_errors.attempt([&] { top.fail("sets", "a non-empty array of job sets"); });
+    spec_errors.attempt([&] { top.finish(); });
+    spec_errors.throw_if_any();
   }
   spec_errors.attempt([&] { top.finish(); });
   for (std::size_t k = 0; k < sets->size(); ++k) {

@@ -56,7 +56,7 @@ std::optional<StageOutcome> advance(const IsotropicStage& stage, IsotropicProgre
     context.record(o, true);
   }
   while (const std::optional<Observation> checked =
-             context.next_check(stage.check_interval, stage.max_steps, budget)) {
+             context.next_check(stage.check_interval, budget)) {
     const std::optional<Outcome> outcome =
         target_reached(stage, progress, *checked, context.clock(), young_modulus);
     if (!outcome) {

@@ -142,7 +142,7 @@ std::optional<StageOutcome> advance(const RelaxStage& stage, StageKind kind,
     };
     const bool per_step = progress.capped || stage.method != RelaxMethod::dynamic;
     const std::optional<Observation> checked = context.advance_to_check(
-        stage.check_interval, stage.max_steps, budget, per_step ? after_each_step : std::function<void()>{});
+        stage.check_interval, budget, per_step ? after_each_step : std::function<void()>{});
     if (!checked) {
       continue;
     }

@@ -57,7 +57,7 @@ std::optional<StageOutcome> advance(const ShearStage& stage, ShearProgress& prog
   }
   const double young_modulus = context.job().material.young_modulus;
   while (const std::optional<Observation> checked =
-             context.next_check(stage.check_interval, kNoLastCheck, budget)) {
+             context.next_check(stage.check_interval, budget)) {
     const Observation& o = *checked;
     const double axial = o.strain[0] - context.clock().start_strain[0];
     keep_window(progress, axial, o.invariants.mean / young_modulus,

@@ -9,13 +9,9 @@ namespace jam::core {
 namespace {
 
 // Steps to the next multiple of interval within the stage, at most budget.
-// Steps to the next check: the next multiple of interval, or last_check when it comes first.
 std::int64_t steps_to_check(std::int64_t steps_in_stage, std::int64_t interval,
-                            std::int64_t last_check, std::int64_t budget) {
-  std::int64_t next = (steps_in_stage / interval + 1) * interval;
-  if (last_check > steps_in_stage) {
-    next = std::min(next, last_check);
-  }
+                            std::int64_t budget) {
+  const std::int64_t next = (steps_in_stage / interval + 1) * interval;
   return std::min(budget, next - steps_in_stage);
 }
 
@@ -39,12 +35,10 @@ Observation StageContext::open_stage(std::int64_t& budget) {
 }
 
 std::optional<Observation> StageContext::advance_to_check(
-    std::int64_t interval, std::int64_t last_check, std::int64_t& budget,
-    const std::function<void()>& after_each_step) {
+    std::int64_t interval, std::int64_t& budget, const std::function<void()>& after_each_step) {
   Simulation& sim = specimen();
-  const std::int64_t chunk = steps_to_check(clock_.steps_in_stage, interval, last_check, budget);
-  const std::int64_t reached = clock_.steps_in_stage + chunk;
-  const bool reaches_check = reached % interval == 0 || reached == last_check;
+  const std::int64_t chunk = steps_to_check(clock_.steps_in_stage, interval, budget);
+  const bool reaches_check = (clock_.steps_in_stage + chunk) % interval == 0;
   std::optional<Observation> checked;
   if (after_each_step) {  // step by step
     for (std::int64_t s = 0; s < chunk; ++s) {
@@ -67,10 +61,9 @@ std::optional<Observation> StageContext::advance_to_check(
   return checked;
 }
 
-std::optional<Observation> StageContext::next_check(std::int64_t interval, std::int64_t last_check,
-                                                    std::int64_t& budget) {
+std::optional<Observation> StageContext::next_check(std::int64_t interval, std::int64_t& budget) {
   while (budget > 0) {
-    if (std::optional<Observation> checked = advance_to_check(interval, last_check, budget)) {
+    if (std::optional<Observation> checked = advance_to_check(interval, budget)) {
       record(*checked, false);
       return checked;
     }

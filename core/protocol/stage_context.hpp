@@ -7,7 +7,6 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
-#include <limits>
 #include <optional>
 #include <utility>
 
@@ -37,9 +36,6 @@ struct StageClock {
   }
 };
 
-/// A stage without a step limit: no check beyond those at multiples of its interval.
-inline constexpr std::int64_t kNoLastCheck = std::numeric_limits<std::int64_t>::max();
-
 /// The job's simulation, clock and result as one stage sees them.
 class StageContext {
  public:
@@ -61,17 +57,13 @@ class StageContext {
   /// One observed step that opens the stage (or phase): counted, and its strain kept as the
   /// stage's start.
   Observation open_stage(std::int64_t& budget);
-  /// Steps to the next check within the stage, at most budget, and the observation there when it
-  /// is reached. Checks fall at every multiple of interval and at step last_check of the stage
-  /// (the stage's step limit, so that a limit below the interval is kept; kNoLastCheck: none);
-  /// after_each_step (when given) runs after every step.
-  std::optional<Observation> advance_to_check(std::int64_t interval, std::int64_t last_check,
-                                              std::int64_t& budget,
+  /// Steps to the next multiple of interval within the stage, at most budget, and the
+  /// observation there when it is reached; after_each_step (when given) runs after every step.
+  std::optional<Observation> advance_to_check(std::int64_t interval, std::int64_t& budget,
                                               const std::function<void()>& after_each_step = {});
   /// Advances check by check until one is reached (recorded when due) or budget is spent;
   /// the observation of the check reached, or none.
-  std::optional<Observation> next_check(std::int64_t interval, std::int64_t last_check,
-                                        std::int64_t& budget);
+  std::optional<Observation> next_check(std::int64_t interval, std::int64_t& budget);
   /// Records a row when due (by the recording intervals) or forced. Throws NumericalBlowUp for
   /// a non-finite value and std::runtime_error beyond recording.max_rows.
   void record(const Observation& o, bool force);

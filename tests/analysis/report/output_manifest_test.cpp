@@ -62,7 +62,7 @@ std::vector<std::string> analyse_again(const fs::path& out, EarlierOutput& earli
   if (rewrite) {
     rewrite();
   }
-  earlier = earlier_output(out, listed, since);
+  earlier = earlier_output(out, listed);
   const auto removed = remove_earlier_output(out, earlier);
   write_output_manifest(out, since);
   return removed;
@@ -129,7 +129,7 @@ TEST(OutputManifest, AnAnalysisThatFailsHalfWayRemovesNothingAndKeepsTheEarlierF
   const auto since = open_output_manifest(out, listed);
   EXPECT_EQ(read_output_manifest(out).size(), 2u);  // still listed while the analysis writes
   write(out / "report.md", "second, then the disk filled\n");
-  write_output_manifest(out, since, earlier_output(out, listed, since).unchanged);
+  write_output_manifest(out, since, earlier_output(out, listed).unchanged);
   EXPECT_EQ(read(out / "tables" / "jamming.csv"), "csv\n");
   const std::string manifest = read(out / manifest_name);
   EXPECT_NE(manifest.find(" report.md\n"), std::string::npos) << manifest;
@@ -194,7 +194,7 @@ TEST(OutputManifest, RefusesAFileTheRootAndAFolderHoldingACampaign) {
   fs::create_directories(base / "jobs" / "quick.h5.jobs");
   refused(base / "jobs", "quick.h5.jobs");
   // Inside a store's job folder, which the campaign removes when it completes.
-  write(base / "running" / "quick.h5", "store\n");
+  write(base / "running" / "quick.h5", std::string("\x89HDF\r\n\x1a\n", 8) + "rest");
   fs::create_directories(base / "running" / "quick.h5.jobs");
   refused(base / "running" / "quick.h5.jobs" / "analysis", "the job folder of the store");
   fs::create_directories(base / "plain.jobs");  // a folder so named, with no store beside it

@@ -40,6 +40,8 @@ JAMCAMPAIGN_TEST_FREEZE_AFTER_STEPS=300000 JAMCAMPAIGN_TEST_FREEZE_MARKER=$work/
 pid=$!
 while [ ! -s cut.frozen ] && kill -0 "$pid" 2>/dev/null; do sleep 0.02; done
 [ -s cut.frozen ] || fail "the job ended before the hook stopped it: $(tail -3 cut.log)"
+# Stopped (state T) before it is continued: the marker comes just before the stop.
+while [ "$(awk '{ print $3 }' "/proc/$pid/stat" 2>/dev/null)" != T ] && kill -0 "$pid" 2>/dev/null; do sleep 0.01; done
 kill -TERM "$pid"
 kill -CONT "$pid"
 wait "$pid"; status=$?

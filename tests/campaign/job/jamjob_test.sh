@@ -38,7 +38,7 @@ grep -q "stages\[2\].save.name" refused.log || fail "the NUL byte's message has 
 job twice.json ', {"save": {"name": "s"}}, {"save": {"name": "s"}}'
 refused "two saves with one name" twice.json --out keep/out
 grep -q "stages\[3\].save.name" refused.log || fail "the duplicate's message has no JSON path"
-printf '{"stages": [{"relax": {"max_steps": 10}}]}\n' > no-insert.json
+printf '{"stages": [{"relax": {"max_steps": 1000}}]}\n' > no-insert.json
 refused "a first stage other than insert" no-insert.json --out keep/out
 job two-inserts.json ', {"insert": {"solid_fraction": 0.5, "side": 6e-4}}'
 refused "two inserts" two-inserts.json --out keep/out

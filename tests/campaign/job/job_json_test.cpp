@@ -121,11 +121,21 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
        "stages[4].shear.minimum_axial_strain"},
       {[](json& j) { j["recording"]["max_rows"] = 0; }, "recording.max_rows"},
       {[](json& j) { j["stages"][4]["shear"]["window"] = 0.6; }, "stages[4].shear.window"},
-      {[](json& j) { j["stages"][4]["shear"]["maximum_axial_strain"] = 0.02; },
-       "stages[4].shear.maximum_axial_strain"},                 // below the default window of 0.05
+      {[](json& j) {  // below the default window of 0.05
+         j["stages"][4]["shear"]["minimum_axial_strain"] = 0.01;
+         j["stages"][4]["shear"]["maximum_axial_strain"] = 0.02;
+       },
+       "stages[4].shear.maximum_axial_strain: expected a strain window no longer"},
+      {[](json& j) { j["stages"][1]["relax"]["max_steps"] = 1500; },  // checks every 1000
+       "stages[1].relax.max_steps: expected a max_steps that is a multiple of check_interval"},
+      {[](json& j) { j["stages"][3]["isotropic"]["max_steps"] = 150; },  // checks every 100
+       "stages[3].isotropic.max_steps"},
+      {[](json& j) { j["stages"][3]["isotropic"]["relax_after"]["check_interval"] = 300; },
+       "stages[3].isotropic.relax_after.check_interval"},
       {[](json& j) { j["material"]["young_modulus"] = 1e-3; },  // the first loading is named
        "stages[3].isotropic.strain_rate"},
-      {[](json& j) { j["stages"][4]["shear"]["axial_rate"] = 1e5; }, "stages[4].shear.axial_rate"},
+      {[](json& j) { j["stages"][4]["shear"]["axial_rate"] = 1e6; },  // 5.5e-2 per step
+       "stages[4].shear.axial_rate"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "../x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = "/tmp/x"; }, "stages[5].save.name"},
       {[](json& j) { j["stages"][5]["save"]["name"] = ".."; }, "stages[5].save.name"},
@@ -141,7 +151,10 @@ TEST(JobJson, EveryBadFieldIsNamedWithItsPath) {
     json j = valid_job();
     c.spoil(j);
     const std::string message = error_of(j);
-    EXPECT_NE(message.find("job.json: " + c.path + ": expected"), std::string::npos)
+    // A path alone, or a path with the start of what is expected.
+    const bool with_expected = c.path.find(": expected") != std::string::npos;
+    EXPECT_NE(message.find("job.json: " + c.path + (with_expected ? "" : ": expected")),
+              std::string::npos)
         << c.path << " -> " << message;
   }
 }
@@ -161,9 +174,9 @@ TEST(JobJson, ALoadingRateIsJudgedByItsStrainPerTimeStep) {
   json fast = valid_job();
   fast["stages"][4]["shear"]["b"] = 1.0;
   fast["time_step"] = {{"fixed", 1e-6}};
-  fast["stages"][4]["shear"]["axial_rate"] = 400.0;  // 4e-4 axial, 8e-4 lateral per step
+  fast["stages"][4]["shear"]["axial_rate"] = 4000.0;  // 4e-3 axial, 8e-3 lateral per step
   EXPECT_EQ(error_of(fast), "");
-  fast["stages"][4]["shear"]["axial_rate"] = 600.0;  // 1.2e-3 lateral per step
+  fast["stages"][4]["shear"]["axial_rate"] = 6000.0;  // 1.2e-2 lateral per step
   EXPECT_NE(error_of(fast).find("stages[4].shear.axial_rate"), std::string::npos);
 }
 
@@ -173,21 +186,25 @@ TEST(JobJson, AStatedMaterialFrictionMustBeTheFrictionOfSomeLoading) {
   json ignored = valid_job();
   ignored["material"]["friction"] = 0.3;
   const std::string message = error_of(ignored);
-  EXPECT_NE(message.find("job.json: material.friction: expected a friction some loading stage "
-                         "runs at (stages[3] runs at 0.500000, set by stages[2].set_friction)"),
+  EXPECT_NE(message.find("job.json: material.friction: expected a friction some compression or "
+                         "shear runs at (stages[3] runs at 0.500000, set by "
+                         "stages[2].set_friction)"),
             std::string::npos)
       << message;
-  // A set_friction without its own friction takes the material's: the loading runs at 0.3.
-  ignored["stages"][2]["set_friction"].erase("friction");
+  // Set where the friction is set, the job runs at 0.3.
+  ignored["stages"][2]["set_friction"]["friction"] = 0.3;
   EXPECT_EQ(error_of(ignored), "");
-  const jam::core::Job job = parse_job(ignored, "job.json");
-  EXPECT_EQ(std::get<jam::core::SetFrictionStage>(job.stages[2]).friction, 0.3);
-  // Not stated, the material's friction is 0.5 and so is a bare set_friction's.
+  // A bare set_friction sets 0.5, as before: the stated 0.3 is refused again.
+  ignored["stages"][2]["set_friction"].erase("friction");
+  EXPECT_NE(error_of(ignored).find("material.friction"), std::string::npos);
+  // A job that starts from a specimen starts at its friction: not judged.
+  json from_specimen = ignored;
+  from_specimen["stages"].erase(0);
+  EXPECT_EQ(error_of(from_specimen), "");
+  // Not stated, nothing is refused.
   json plain = valid_job();
   plain["material"].erase("friction");
-  plain["stages"][2]["set_friction"].erase("friction");
-  EXPECT_EQ(std::get<jam::core::SetFrictionStage>(parse_job(plain, "job.json").stages[2]).friction,
-            0.5);
+  EXPECT_EQ(error_of(plain), "");
 }
 
 TEST(JobJson, AFileThatIsNotJsonIsAnErrorNamingIt) {

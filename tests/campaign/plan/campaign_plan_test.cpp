@@ -192,7 +192,7 @@ TEST(CampaignPlan, ADefaultMaterialFrictionThatNoLoadingRunsAtIsRefusedWithTheSe
   campaign["defaults"] = {{"material", {{"friction", 0.3}}}};
   const std::string message = error_of(campaign);
   EXPECT_NE(message.find("set compression, job 0): material.friction: expected a friction some "
-                         "loading stage runs at (stages[2] runs at 0.000000, set by "
+                         "compression or shear runs at (stages[2] runs at 0.000000, set by "
                          "stages[1].relax)"),
             std::string::npos)
       << message;

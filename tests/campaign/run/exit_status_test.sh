@@ -58,9 +58,14 @@ interrupt INT one-rank-int "$bin/jamcampaign"
 interrupt TERM one-rank-term "$bin/jamcampaign"
 interrupt INT two-ranks-int "$bin/jamcampaign-mpirun" 2
 interrupt TERM two-ranks-term "$bin/jamcampaign-mpirun" 2
-interrupt HUP one-rank-hup "$bin/jamcampaign"
-interrupt HUP two-ranks-hup "$bin/jamcampaign-mpirun" 2  # the launcher must not die and leave mpirun
-echo "ok: SIGINT, SIGTERM and SIGHUP end with status 3 on one rank and through jamcampaign-mpirun on two"
+# Under nohup (SIGHUP ignored from the start, as this test then is) a run rightly ignores SIGHUP.
+if (( 0x$(awk '/^SigIgn/ { print $2 }' /proc/$$/status) & 1 )); then
+  echo "ok: SIGINT and SIGTERM end with status 3 on one rank and through jamcampaign-mpirun on two (SIGHUP is ignored here: not tried)"
+else
+  interrupt HUP one-rank-hup "$bin/jamcampaign"
+  interrupt HUP two-ranks-hup "$bin/jamcampaign-mpirun" 2  # the launcher must not die and leave mpirun
+  echo "ok: SIGINT, SIGTERM and SIGHUP end with status 3 on one rank and through jamcampaign-mpirun on two"
+fi
 
 sed 's/"seed": 7/"seed": 8/' "$campaign" > other.json
 cp one-rank-int.h5 other.h5

@@ -37,7 +37,13 @@ wait_for_freeze() {
   frozen=""
   while [ ! -s "$1" ] && kill -0 "$leader" 2>/dev/null; do sleep 0.02; done
   [ -s "$1" ] && frozen=$(cat "$1")
-  [ -n "$frozen" ]
+  [ -n "$frozen" ] || return 1
+  # The marker is written just before the process stops itself: a SIGCONT sent in between would
+  # be lost and leave it stopped for good, so wait until it is stopped (state T) or gone.
+  while [ -e "/proc/$frozen" ] && [ "$(awk '{ print $3 }' "/proc/$frozen/stat" 2>/dev/null)" != T ]; do
+    sleep 0.01
+  done
+  return 0
 }
 continue_run() {
   local pids=$leader next

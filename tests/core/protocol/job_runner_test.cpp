@@ -282,38 +282,6 @@ TEST(Isotropic, AStrainRateTooSlowForAnyTargetEndsAtItsStepCap) {
   EXPECT_GT(IsotropicStage{}.max_steps, 100'000'000);  // the default is generous
 }
 
-TEST(JobRunner, AStepLimitOffTheCheckIntervalEndsTheStageThereInEveryMethod) {
-  // A limit of 10 under an interval of 500 (and 1250, between two checks) ends the stage at that
-  // step, not at the next check, whether the relaxation steps in one run or step by step.
-  for (const RelaxMethod method : {RelaxMethod::dynamic, RelaxMethod::fire}) {
-    for (const std::int64_t limit : {std::int64_t{10}, std::int64_t{1250}}) {
-      Job job;
-      RelaxStage relax = quick_relax(0.0, limit);
-      relax.method = method;
-      relax.force_ratio = 0.0;             // never in force balance
-      relax.gas_speed_per_diameter = 0.0;  // never at rest
-      job.stages = {InsertStage{0.55, kSide, 4}, relax};
-      JobRunner runner(job);
-      runner.run_to_end();
-      ASSERT_EQ(runner.result().outcomes.size(), 2u);
-      EXPECT_EQ(runner.result().outcomes.back().outcome, Outcome::step_limit);
-      EXPECT_EQ(runner.result().outcomes.back().steps, limit);
-      EXPECT_EQ(runner.result().steps, limit);
-    }
-  }
-  Job job;
-  IsotropicStage crawl;
-  crawl.strain_rate = 1e-12;
-  crawl.target_pressure = 1e-3;
-  crawl.max_steps = 130;  // interval 100
-  job.stages = {InsertStage{0.5, kSide, 4}, quick_relax(0.0, 1000), crawl};
-  JobRunner runner(job);
-  runner.run_to_end();
-  ASSERT_EQ(runner.result().outcomes.size(), 3u);
-  EXPECT_EQ(runner.result().outcomes.back().outcome, Outcome::step_limit);
-  EXPECT_EQ(runner.result().outcomes.back().steps, 130);
-}
-
 TEST(Shear, KeepsTheVolumeAndTheBPathExactly) {
   const JobResult& r = prepared();
   Job job;
