@@ -58,6 +58,11 @@ T get(std::istream& in, const std::string& path) {
 }  // namespace
 
 void FieldFileWriter::add(const std::string& name, const FieldSpan& span) {
+  for (const auto& field : fields_) {
+    if (field.first == name) {  // a reader keeps the first: the second would be lost unseen
+      throw std::logic_error("field file: the field " + name + " is written twice");
+    }
+  }
   const auto [rows, cols] = stored_shape(span.shape, span.count);
   FieldArray f{span.kind, rows, cols, std::vector<char>(rows * cols * width_of(span.kind))};
   if (!f.bytes.empty()) {

@@ -31,7 +31,8 @@ class FieldFileWriter {
   void operator()(const std::string& name, T& x) {
     write_field(*this, name, x);
   }
-  /// Keeps a copy of the field's bytes under name.
+  /// Keeps a copy of the field's bytes under name; std::logic_error when name is already kept
+  /// (two parts of a state visiting one name: the reader would fill both from the first).
   void add(const std::string& name, const FieldSpan& span);
   /// Throws std::runtime_error naming the path on failure.
   void write(const std::string& path) const;

@@ -6,8 +6,9 @@
 # It starts its own munged, slurmctld and slurmd (own key, socket, ports and state folders, so a
 # system Slurm is left alone) and runs the campaign four times: straight through with srun, and
 # with mpirun; with the time-limit warning sent mid-run, which must checkpoint, resubmit itself and
-# complete; and cancelled mid-run, which must checkpoint and stop, after which the same sbatch
-# completes it.
+# complete; cancelled mid-run, which must checkpoint and stop, after which the same sbatch
+# completes it; with a stand-in binary whose run exits 1 at once (an MPI that cannot start),
+# which must not be taken for a complete campaign; and requeued, which must come back and resume.
 # Exit 77 (skipped) when slurm-wlm/munge are missing or the cluster cannot start here.
 set -euo pipefail
 
@@ -187,6 +188,25 @@ expect_exit "$again" 0
 check_resumed work3 "$job" "$again"
 check_complete work3
 echo "cancelled job $job checkpointed and stopped; job $again resumed and completed the campaign"
+echo "== a run that exits 1 at once (an MPI that cannot start): not taken for a complete campaign"
+# A stand-in binary: --status and --dry-run go to the real one, a run exits 1 as mpirun does when
+# MPI cannot start. The store is not complete, so the script takes the 1 for a failed start (4)
+# and would resubmit; JAMCAMPAIGN_MAX_RESUBMITS=0 ends the chain there with status 4.
+cat >"$tmp/mpi-cannot-start" <<STANDIN
+#!/bin/bash
+for argument in "\$@"; do
+  case \$argument in --status | --dry-run) exec "$binary" "\$@" ;; esac
+done
+exit 1
+STANDIN
+chmod +x "$tmp/mpi-cannot-start"
+job=$(submit work6 JAMCAMPAIGN="$tmp/mpi-cannot-start" JAMCAMPAIGN_MAX_RESUBMITS=0)
+wait_for 120 queue_empty || fail "job $job still queued or running after 120 s"
+expect_exit "$job" 4
+grep -q 'status 1, but the store .* is not complete' "$(output work6 "$job")" ||
+  fail "job $job took the 1 of a run that did not start for the end of the campaign: $(cat "$(output work6 "$job")")"
+echo "job $job: a run that exited 1 without completing the store was not taken for a complete campaign"
+
 echo "== requeued (what a preemption does to a job submitted with --requeue): the same job resumes"
 job=$(submit work5 SBATCH_REQUEUE=1)
 wait_for 60 started work5 "$job" || fail "job $job did not start the campaign within 60 s"

@@ -72,6 +72,13 @@ std::string small_file(const std::string& name) {
 
 }  // namespace
 
+TEST(FieldFile, AFieldNameWrittenTwiceIsRefused) {
+  FieldFileWriter writer;
+  double x = 1.0, y = 2.0;
+  writer("progress/steps", x);
+  EXPECT_THROW(writer("progress/steps", y), std::logic_error);
+}
+
 TEST(FieldFile, AFlippedBitAnywhereIsAnErrorNamingTheFile) {
   const std::string path = small_file("flipped.jam");
   const std::string good = bytes_of(path);
