@@ -8,8 +8,9 @@
 
 namespace jam::campaign {
 
-/// Replaces path by text atomically. Throws std::runtime_error naming the file and what it is
-/// when it cannot be written.
+/// Replaces path by text atomically, writing on through short writes. Throws std::runtime_error
+/// naming the file, what it is and why when it cannot be written (a full disk, a folder in the
+/// way); the temporary file is removed then, so nothing half-written is left beside it.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text,
                            const std::string& what);
 
