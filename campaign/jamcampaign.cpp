@@ -146,7 +146,8 @@ int plan_and_run(Request& r, int rank, int ranks) {
 // What each exit status means (--help shows it).
 constexpr const char* exit_statuses =
     "0 complete; 1 complete with failed jobs; 2 bad input (nothing written; a "
-    "command-line error too); 3 interrupted by SIGTERM, SIGUSR1, SIGINT or SIGHUP (every running job "
+    "command-line error too); 3 interrupted by SIGTERM, SIGUSR1, SIGINT or SIGHUP (every running "
+    "job "
     "checkpointed: run the same command to resume; under mpirun use jamcampaign-mpirun for "
     "status 3); 4 another error.";
 

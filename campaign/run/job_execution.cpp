@@ -77,6 +77,16 @@ void start_runner(const CampaignPlan& plan, const PlannedJob& job, const JobFile
   }
 }
 
+// Writes what --status shows of a running job: its stage, strain, stresses and rate [steps/s].
+void write_live_state(const PlannedJob& job, const JobFiles& files, int rank,
+                      const core::JobResult& result, double rate) {
+  job_file("live state", [&] {
+    write_file_atomically(files.live(job.hash),
+                          live_job_json(live_job(job, rank, result, rate)).dump(), "live state");
+    return 0;
+  });
+}
+
 }  // namespace
 
 double live_seconds(double status_seconds) {
@@ -108,16 +118,9 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       });
       last_checkpoint = Clock::now();
     };
-    const auto write_live_state = [&] {
-      const double since_live = seconds_since(last_live);
-      const double rate = static_cast<double>(steps - steps_at_live) / since_live;
-      job_file("live state", [&] {
-        write_file_atomically(
-            files.live(job.hash),
-            live_job_json(live_job(job, control.rank, runner->result(), rate)).dump(),
-            "live state");
-        return 0;
-      });
+    const auto write_live = [&] {
+      const double rate = static_cast<double>(steps - steps_at_live) / seconds_since(last_live);
+      write_live_state(job, files, control.rank, runner->result(), rate);
       last_live = Clock::now();
       steps_at_live = steps;
     };
@@ -127,14 +130,14 @@ Execution execute_job(const CampaignPlan& plan, std::size_t index, const JobFile
       steps = runner->result().steps;
       slice = next_slice(slice, seconds_since(slice_begin));
       if (seconds_since(last_live) >= control.live_seconds) {
-        write_live_state();
+        write_live();
       }
       count_steps_for_test(slice_steps);
       const auto stop_wanted = [&] { return control.stop_requested && control.stop_requested(); };
       bool stop = stop_wanted();
       if (!stop && test_freeze_due()) {
         write_checkpoint();
-        write_live_state();  // what --status shows of the job while it is stopped
+        write_live();  // what --status shows of the job while it is stopped
         freeze_for_test();
         stop = stop_wanted();  // a signal sent while stopped is handled on continuing
       }
