@@ -17,6 +17,7 @@ jam_library(analysis
   envelope/stress_ratio.cpp
   export/atomic_text_file.cpp
   export/exported_grains.cpp
+  export/exported_contacts.cpp
   export/vtu_file.cpp
   export/lammps_dump.cpp
   export/lammps_data.cpp

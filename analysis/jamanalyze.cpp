@@ -60,8 +60,9 @@ std::vector<ExportedSpecimen> read_exports(const jam::campaign::StoreReader& sto
   return specimens;
 }
 
-// Writes each exported specimen as OUT/specimens/SET.INDEX.SPECIMEN.vtu, .box.vtu, .h5md, .dump
-// and .data, and OUT/specimens/specimens.pvd collecting every .vtu when there are several.
+// Writes each exported specimen as OUT/specimens/SET.INDEX.SPECIMEN.vtu, .box.vtu,
+// .contacts.vtu, .h5md, .dump, .contacts.dump and .data, and OUT/specimens/specimens.pvd
+// collecting every .vtu when there are several.
 void export_specimens(const std::vector<ExportedSpecimen>& exports, const std::string& out) {
   std::vector<jam::analysis::CollectionEntry> collection;
   for (const auto& [target, stem, state] : exports) {
@@ -72,11 +73,15 @@ void export_specimens(const std::vector<ExportedSpecimen>& exports, const std::s
     jam::campaign::write_h5md_file(base.string() + ".h5md", state, target);
     jam::analysis::write_lammps_dump(base.string() + ".dump", state);
     jam::analysis::write_lammps_data(base.string() + ".data", state);
+    jam::analysis::write_contacts_vtu(base.string() + ".contacts.vtu", state);
+    jam::analysis::write_lammps_contacts_dump(base.string() + ".contacts.dump", state);
     collection.push_back({stem + ".vtu", stem});
     collection.push_back({stem + ".box.vtu", stem + " box"});
+    collection.push_back({stem + ".contacts.vtu", stem + " contacts"});
     std::cout << "jamanalyze: wrote " << base.string()
-              << ".vtu and .box.vtu (ParaView), .h5md (MDAnalysis, h5py), .dump (OVITO, LAMMPS "
-                 "read_dump) and .data (LAMMPS read_data)\n";
+              << ".vtu, .box.vtu and .contacts.vtu (ParaView: grains, cell, force chains), .h5md "
+                 "(MDAnalysis, h5py), .dump (OVITO, LAMMPS read_dump), .contacts.dump (LAMMPS "
+                 "dump local) and .data (LAMMPS read_data)\n";
   }
   if (exports.size() > 1) {
     const auto pvd = std::filesystem::path(out) / "specimens" / "specimens.pvd";
@@ -262,8 +267,9 @@ int main(int argc, char** argv) {
   auto* export_option =
       app.add_option("--export", exports,
                      "SET/INDEX/SPECIMEN: also write that saved specimen as OUT/specimens/"
-                     "SET.INDEX.SPECIMEN.vtu and .box.vtu (ParaView), .h5md (MDAnalysis), "
-                     ".dump (OVITO, LAMMPS read_dump) and .data (LAMMPS read_data); "
+                     "SET.INDEX.SPECIMEN.vtu, .box.vtu and .contacts.vtu (ParaView), .h5md "
+                     "(MDAnalysis), .dump (OVITO, LAMMPS read_dump), .contacts.dump (LAMMPS "
+                     "dump local) and .data (LAMMPS read_data); "
                      "repeatable (several: also specimens.pvd)");
   auto* with_option = app.add_option(
       "--with", merged,

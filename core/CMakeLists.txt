@@ -27,6 +27,7 @@ add_library(jam_core
   integrate/packing_time_step.cpp
   observe/stress_invariants.cpp
   observe/coordination.cpp
+  observe/fabric.cpp
   io/state.cpp
   io/field_file.cpp
   io/state_file.cpp

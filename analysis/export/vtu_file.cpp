@@ -8,6 +8,7 @@
 
 #include "cell/periodic_cell.hpp"
 #include "export/atomic_text_file.hpp"
+#include "export/exported_contacts.hpp"
 #include "export/exported_grains.hpp"
 
 namespace jam::analysis {
@@ -87,6 +88,68 @@ void write_vtu(const std::string& path, const core::State& state) {
     arrays.add(out, "Int64", "connectivity", connectivity.data(), n, 1, false);
     arrays.add(out, "Int64", "offsets", offsets.data(), n, 1, false);
     arrays.add(out, "UInt8", "types", vertex_types.data(), n, 1, false);
+    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+    arrays.write(out);
+    out << "</VTKFile>\n";
+  });
+}
+
+void write_contacts_vtu(const std::string& path, const core::State& state) {
+  const ExportedGrains grains = exported_grains(state);
+  const std::vector<core::ContactRecord> contacts = exported_contacts(state);
+  const auto m = static_cast<Eigen::Index>(contacts.size());
+  Eigen::Matrix3Xd ends(3, 2 * m), force(3, m), normal(3, m);
+  std::vector<double> normal_force(contacts.size()), tangential_force(contacts.size()),
+      overlap(contacts.size());
+  std::vector<std::uint8_t> sliding(contacts.size()), line_types(contacts.size(), 3);  // VTK_LINE
+  std::vector<std::int64_t> id1(contacts.size()), id2(contacts.size()),
+      connectivity(2 * contacts.size()), offsets(contacts.size());
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const core::ContactRecord& k = contacts[c];
+    const auto e = static_cast<Eigen::Index>(c);
+    ends.col(2 * e) = grains.position.col(k.first);
+    ends.col(2 * e + 1) = grains.position.col(k.first) + k.branch;
+    force.col(e) = k.normal_force + k.tangential_force;
+    normal.col(e) = k.branch.normalized();
+    normal_force[c] = k.normal_force.norm();
+    tangential_force[c] = k.tangential_force.norm();
+    overlap[c] = k.overlap;
+    sliding[c] = k.sliding ? 1 : 0;
+    id1[c] = state.id[static_cast<std::size_t>(k.first)];
+    id2[c] = state.id[static_cast<std::size_t>(k.second)];
+    connectivity[2 * c] = 2 * static_cast<std::int64_t>(c);
+    connectivity[2 * c + 1] = 2 * static_cast<std::int64_t>(c) + 1;
+    offsets[c] = 2 * static_cast<std::int64_t>(c) + 2;
+  }
+  const core::PeriodicCell cell(state.reference_lengths, state.strain);
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> stress =
+      contact_stress(contacts, cell.volume());
+  const double time = state.time;
+
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    AppendedArrays arrays;
+    out << vtk_header << "    <FieldData>\n";
+    arrays.add(out, "Float64", "box", grains.lengths.data(), 1, 3, true);
+    arrays.add(out, "Float64", "strain", state.strain.data(), 1, 3, true);
+    arrays.add(out, "Float64", "TimeValue", &time, 1, 1, true);
+    arrays.add(out, "Float64", "stress", stress.data(), 1, 9, true);
+    out << "    </FieldData>\n"
+        << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfCells=\"" << m << "\">\n"
+        << "      <CellData Scalars=\"normal_force\" Vectors=\"force\">\n";
+    arrays.add(out, "Float64", "normal_force", normal_force.data(), m, 1, false);
+    arrays.add(out, "Float64", "tangential_force", tangential_force.data(), m, 1, false);
+    arrays.add(out, "Float64", "force", force.data(), m, 3, false);
+    arrays.add(out, "Float64", "normal", normal.data(), m, 3, false);
+    arrays.add(out, "Float64", "overlap", overlap.data(), m, 1, false);
+    arrays.add(out, "UInt8", "sliding", sliding.data(), m, 1, false);
+    arrays.add(out, "Int64", "id1", id1.data(), m, 1, false);
+    arrays.add(out, "Int64", "id2", id2.data(), m, 1, false);
+    out << "      </CellData>\n      <Points>\n";
+    arrays.add(out, "Float64", "position", ends.data(), 2 * m, 3, false);
+    out << "      </Points>\n      <Cells>\n";
+    arrays.add(out, "Int64", "connectivity", connectivity.data(), 2 * m, 1, false);
+    arrays.add(out, "Int64", "offsets", offsets.data(), m, 1, false);
+    arrays.add(out, "UInt8", "types", line_types.data(), m, 1, false);
     out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
     arrays.write(out);
     out << "</VTKFile>\n";

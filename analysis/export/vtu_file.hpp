@@ -28,6 +28,18 @@ void write_vtu(const std::string& path, const core::State& state);
 /// Wireframe). Throws std::runtime_error naming path when the file cannot be written.
 void write_box_vtu(const std::string& path, const core::State& state);
 
+/// Writes the contacts of state (exported_contacts) to path as a .vtu of one VTK_LINE cell per
+/// contact, in the order of the list: from the first grain's centre wrapped into [0, L) to that
+/// centre plus the branch [m], so a contact across a face reaches out of the cell to the image
+/// it touches. Cell data: normal_force |f_n| [N], tangential_force |f_t| [N], force (f_n + f_t
+/// on the second grain) [N], normal (unit branch), overlap [m], sliding (1 at the Coulomb cap),
+/// id1 and id2 (the grains' ids). Field data: box, strain and TimeValue as write_vtu, and stress,
+/// the 3×3 Love stress of these contacts [Pa] (row-major, compression positive). Force chains in
+/// ParaView: Extract Surface then Tube (or a Line Width), coloured and sized by normal_force.
+/// Throws std::runtime_error naming path when the file cannot be written, and what
+/// exported_contacts throws.
+void write_contacts_vtu(const std::string& path, const core::State& state);
+
 /// One file of a .pvd collection: its path relative to the .pvd and its block name.
 struct CollectionEntry {
   std::string file;

@@ -231,11 +231,17 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     state.axial_strain.push_back(r.strain[0] - start);
     state.pressure_series.push_back(r.pressure);
     state.deviatoric_series.push_back(r.deviatoric);
+    state.fabric_series.push_back(r.fabric_anisotropy);
     state.stress.push_back(r.stress);
     columns["phi"].push_back(r.solid_fraction);
     for (int c = 0; c < 6; ++c) {
       columns[names[c]].push_back(r.stress[static_cast<std::size_t>(c)]);
     }
+  }
+  const bool fabric_recorded =
+      std::ranges::all_of(state.fabric_series, [](double f) { return std::isfinite(f); });
+  if (fabric_recorded) {
+    columns["fabric_anisotropy"] = state.fabric_series;
   }
   SteadyStateOptions options;
   options.window = stage.window;
@@ -264,11 +270,15 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     }
     state.deviatoric = state.steady.deviatoric.mean;
     state.principal = principal_of(mean);
+    if (fabric_recorded) {
+      state.fabric = state.steady.means.at("fabric_anisotropy");
+    }
   } else {
     state.phi = stage_rows.back().solid_fraction;
     state.pressure = stage_rows.back().pressure;
     state.deviatoric = stage_rows.back().deviatoric;
     state.principal = principal_of(stage_rows.back().stress);
+    state.fabric = stage_rows.back().fabric_anisotropy;
   }
   for (const auto& o : store.outcomes(stored)) {
     if (o.stage == core::StageKind::shear) {

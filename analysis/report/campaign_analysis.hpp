@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -93,6 +94,10 @@ struct CriticalState {
   std::vector<double> axial_strain;                     ///< ε_1 of the stage, per row
   std::vector<std::array<double, 6>> stress;            ///< σ/E per row
   std::vector<double> pressure_series, deviatoric_series;
+  /// F_a per row (core/observe/fabric.hpp); NaN where not recorded (rows of format 1).
+  std::vector<double> fabric_series;
+  /// F_a over the steady or liquefied window, else at the last row; NaN when not recorded.
+  double fabric = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Everything the report and the figures show.

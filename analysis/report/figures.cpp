@@ -1,5 +1,6 @@
 #include "report/figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -305,6 +306,55 @@ void figure_5(const CriticalState& example, Figures& f) {
                     "lw 2 dt 2 t \"p'\", '' u 1:6 w l lw 2 dt 3 t 'q'\n");
 }
 
+// Whether a shear test's rows hold its fabric (rows of format 1 do not).
+bool fabric_recorded(const CriticalState& s) {
+  return !s.fabric_series.empty() &&
+         std::ranges::all_of(s.fabric_series, [](double x) { return std::isfinite(x); });
+}
+
+// The fabric figure: q/p' and the fabric anisotropy F_a of every shear test against ε_1, one
+// colour per test in both panels (tests without a recorded fabric are left out).
+void figure_fabric(const CampaignAnalysis& a, Figures& f) {
+  auto out = data_file(f.data("fabric.dat"));
+  out << "# one block per shear test (gnuplot index): eps1 q/p fabric_anisotropy\n";
+  std::string ratio_items, fabric_items;
+  int block = 0;
+  for (const auto& s : a.critical_states) {
+    if (!fabric_recorded(s)) {
+      continue;
+    }
+    out << "# " << s.label.set << ' ' << s.label.set_index << " b " << s.b << '\n';
+    for (std::size_t k = 0; k < s.axial_strain.size(); ++k) {
+      const double ratio =
+          s.pressure_series[k] > 0.0 ? s.deviatoric_series[k] / s.pressure_series[k] : NAN;
+      out << s.axial_strain[k] << ' ' << ratio << ' ' << s.fabric_series[k] << '\n';
+    }
+    out << "\n\n";
+    const std::string item = "'data/fabric.dat' index " + std::to_string(block) + " u 1:";
+    const std::string style = " w l lw 2 lc " + std::to_string(block + 1);
+    if (block > 0) {
+      ratio_items += ", ";
+      fabric_items += ", ";
+    }
+    ratio_items += item + "2" + style + " notitle";
+    fabric_items += item + "($3 > 0 ? $3 : 1/0)" + style + " t '" + plain_text(s.label.set) + " " +
+                    std::to_string(s.label.set_index) + ", b = " + fixed(s.b, 2) + "'";
+    ++block;
+  }
+  f.scripts.emplace_back(
+      "fabric", terminal("fabric", 900, 900) + preamble +
+                    "set multiplot layout 2,1\n"
+                    "set xlabel 'axial strain {/Symbol e}_1 of the shear'\n"
+                    "set ylabel \"q/p'\"\nset title 'stress ratio and fabric of every shear test'\n"
+                    "unset key\nplot " +
+                    ratio_items +
+                    "\nset title 'fabric anisotropy of the load-bearing contacts (gaps: no "
+                    "load-bearing network, Z^4 = 0)'\nset key\n"
+                    "set ylabel 'F_a = (3/2 a:a)^{1/2}'\nset key bottom right font ',9'\n"
+                    "plot " +
+                    fabric_items + "\nunset multiplot\n");
+}
+
 // The critical state line as a plot item over the pressures of the states it was fitted to
 // (extrapolated, φ_c + λ p'^ξ says nothing: its φ_c is the least constrained of the three).
 std::string critical_state_line_item(const CampaignAnalysis& a) {
@@ -511,6 +561,12 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
   const CriticalState* example = shear_example(a);
   draw(example != nullptr, "figure 5: no shear test in the store", [&] { figure_5(*example, f); });
   draw(!a.critical_states.empty(), "figure 6: no shear test in the store", [&] { figure_6(a, f); });
+  draw(std::ranges::any_of(a.critical_states, fabric_recorded),
+       a.critical_states.empty()
+           ? "fabric figure: no shear test in the store"
+           : "fabric figure: no shear test's rows hold the fabric (rows of format 1, recorded "
+             "before 2026-12-20)",
+       [&] { figure_fabric(a, f); });
   draw(write_octahedral_points(a, f) > 0, "figure 7: no steady critical state in the store",
        [&] { figure_7(a, f); });
   return run_gnuplot(f);

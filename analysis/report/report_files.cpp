@@ -156,6 +156,7 @@ json critical_states_json(const CampaignAnalysis& a) {
          {"phi", s.phi},
          {"p", s.pressure},
          {"q", s.deviatoric},
+         {"fabric_anisotropy", number(s.fabric)},
          {"principal_stresses", {s.principal[0], s.principal[1], s.principal[2]}},
          {"window", {number(s.steady.strain_begin), number(s.steady.strain_end)}},
          {"shear_stage_outcome", s.runner_outcome ? core::outcome_name(*s.runner_outcome) : ""}});
@@ -268,7 +269,7 @@ std::string critical_states_table(const CampaignAnalysis& a) {
   std::ostringstream out;
   out.precision(10);
   out << "set,set_index,source_set,b,status,phi,p,q,sigma_1,sigma_2,sigma_3,p_error,line_phi,"
-         "line_phi_error,dphi,dphi_error,shear_rate,grains,store\n";
+         "line_phi_error,dphi,dphi_error,shear_rate,grains,fabric_anisotropy,store\n";
   for (std::size_t k = 0; k < a.critical_states.size(); ++k) {
     const auto& s = a.critical_states[k];
     const StateDistance none;
@@ -277,8 +278,8 @@ std::string critical_states_table(const CampaignAnalysis& a) {
         << status_text(s.steady.status) << ',' << s.phi << ',' << s.pressure << ',' << s.deviatoric
         << ',' << s.principal[0] << ',' << s.principal[1] << ',' << s.principal[2] << ','
         << s.pressure_error << ',' << d.line_solid_fraction << ',' << d.line_error << ',' << d.dphi
-        << ',' << d.dphi_error << ',' << s.axial_rate << ',' << s.label.grains << ','
-        << s.label.store << '\n';
+        << ',' << d.dphi_error << ',' << s.axial_rate << ',' << s.label.grains << ',' << s.fabric
+        << ',' << s.label.store << '\n';
   }
   return out.str();
 }

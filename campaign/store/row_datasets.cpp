@@ -1,5 +1,6 @@
 #include "store/row_datasets.hpp"
 
+#include <limits>
 #include <type_traits>
 
 namespace jam::campaign {
@@ -17,6 +18,7 @@ hid_t hdf5_type() {
 void write_rows(hid_t group, const std::vector<core::Row>& rows) {
   const Handle columns = open_group(group, "rows", true);
   write_attribute(columns.get(), "count", static_cast<std::int64_t>(rows.size()));
+  write_attribute(columns.get(), "format", static_cast<std::int64_t>(core::row_format_version));
   core::visit_row_columns([&](const core::RowColumn& c, auto field) {
     using Member = std::remove_cvref_t<decltype(field(rows.front()))>;
     using Value = core::StoredColumnType<Member>;
@@ -34,13 +36,23 @@ void write_rows(hid_t group, const std::vector<core::Row>& rows) {
 std::vector<core::Row> read_rows(hid_t group, const std::string& where) {
   const Handle columns = open_group(group, "rows", false);
   const auto n = static_cast<std::size_t>(read_integer_attribute(columns.get(), "count"));
+  // Rows written before the format attribute existed are of format 1.
+  const int format = has_attribute(columns.get(), "format")
+                         ? static_cast<int>(read_integer_attribute(columns.get(), "format"))
+                         : 1;
   std::vector<core::Row> rows(n);
   core::visit_row_columns([&](const core::RowColumn& c, auto field) {
+    using Member = std::remove_cvref_t<decltype(field(rows.front()))>;
+    if (!core::column_in_format(c, format)) {
+      for (auto& row : rows) {
+        field(row) = std::numeric_limits<Member>::quiet_NaN();
+      }
+      return;
+    }
     if (!link_exists(columns.get(), c.name) || dataset_shape(columns.get(), c.name).first != n) {
       throw StoreError(where + ": rows/" + c.name + " is missing or not of " + std::to_string(n) +
                        " rows");
     }
-    using Member = std::remove_cvref_t<decltype(field(rows.front()))>;
     using Value = core::StoredColumnType<Member>;
     std::vector<Value> values(n);
     read_dataset(columns.get(), c.name, hdf5_type<Value>(), values.data());

@@ -12,10 +12,12 @@
 
 namespace jam::campaign {
 
-/// Writes the rows under group (creating `rows/`); step and stage as int64, the rest as double.
+/// Writes the rows under group (creating `rows/`); step and stage as int64, the rest as double;
+/// the group's attribute `format` is core::row_format_version.
 void write_rows(hid_t group, const std::vector<core::Row>& rows);
 
-/// Reads the rows written by write_rows; throws StoreError naming a missing or short column.
+/// Reads the rows written by write_rows; a column added after the group's format (1 when the
+/// attribute is absent) reads as NaN. Throws StoreError naming a missing or short column.
 std::vector<core::Row> read_rows(hid_t group, const std::string& where);
 
 }  // namespace jam::campaign

@@ -137,7 +137,7 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
       const Lanes normal_velocity = relative_velocity.dot(branch) * inverse_distance;
       const Lanes fn = normal_force<Damped>(overlap, -normal_velocity, c, no_tension);
       V contact_force = -fn * normal;  // on grain i
-      V spring_now, torque_on_i, torque_on_j;
+      V spring_now, torque_on_i, torque_on_j, ft;
       if constexpr (Friction) {
         const V wi = gather3(spin, i);
         const V wj = gather3(spin, j);
@@ -157,7 +157,7 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
           s.y[l] = stored[1];
           s.z[l] = stored[2];
         }
-        const V ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
+        ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
         spring_now = s;
         contact_force += ft;
         const V normal_cross_ft = normal.cross(ft);
@@ -202,6 +202,15 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
           }
           sums->largest_overlap = std::max(sums->largest_overlap, overlap[l] / reach[l]);
           sums->contacts.emplace_back(i[l], j[l]);
+          const Eigen::Vector3d n_l(normal.x[l], normal.y[l], normal.z[l]);
+          sums->normals.push_back(n_l);
+          if (sums->records != nullptr) {
+            const Eigen::Vector3d ft_l(ft.x[l], ft.y[l], ft.z[l]);
+            const double cap = friction * fn[l];
+            // The slider scales f_t onto the cap, to within a few roundings.
+            const bool sliding = Friction && cap > 0.0 && ft_l.norm() >= cap * (1.0 - 1e-12);
+            sums->records->push_back({i[l], j[l], r, overlap[l], fn[l] * n_l, -ft_l, sliding});
+          }
         }
       }
     }

@@ -10,6 +10,7 @@
 
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
+#include "contact/contact_record.hpp"
 #include "contact/scene.hpp"
 #include "neighbor/neighbor_list.hpp"
 #include "particles/particles.hpp"
@@ -24,6 +25,9 @@ struct ContactSums {
   double elastic_energy = 0.0;   ///< Σ ½k_n·δ² + |f_te|²/(2k_t) [J]
   double largest_overlap = 0.0;  ///< max δ/(R_g+R_b) [-]
   std::vector<std::pair<std::int32_t, std::int32_t>> contacts;  ///< pairs with δ > 0
+  std::vector<Eigen::Vector3d> normals;  ///< unit normal n from g to b of each of contacts
+  /// When not null, also receives every contact's forces, in the order of contacts.
+  std::vector<ContactRecord>* records = nullptr;
 };
 
 /// Everything the pair loop reads besides the grains and the list.

@@ -4,9 +4,12 @@ namespace jam::core {
 
 Coordination coordination(std::int64_t n,
                           const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts,
-                          int minimum_contacts) {
+                          int minimum_contacts, std::vector<char>* load_bearing) {
   Coordination out;
   if (n <= 0) {
+    if (load_bearing != nullptr) {
+      load_bearing->clear();
+    }
     return out;
   }
   const auto count = static_cast<std::size_t>(n);
@@ -59,6 +62,12 @@ Coordination coordination(std::int64_t n,
   out.non_rattler =
       kept > 0 ? static_cast<double>(kept_contacts_twice) / static_cast<double>(kept) : 0.0;
   out.rattler_fraction = 1.0 - static_cast<double>(kept) / static_cast<double>(n);
+  if (load_bearing != nullptr) {
+    load_bearing->resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      (*load_bearing)[i] = removed[i] ? 0 : 1;
+    }
+  }
   return out;
 }
 

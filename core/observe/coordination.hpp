@@ -18,9 +18,11 @@ struct Coordination {
 
 /// Z and Z⁴ of n grains with the given contacts (pairs of grain indices, each contact once).
 /// Rattlers are grains with fewer than minimum_contacts contacts; they and their contacts are
-/// removed repeatedly until every remaining grain has at least minimum_contacts.
+/// removed repeatedly until every remaining grain has at least minimum_contacts. When
+/// load_bearing is not null it receives, per grain, 1 for a grain left (load-bearing), 0 for a
+/// rattler.
 Coordination coordination(std::int64_t n,
                           const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts,
-                          int minimum_contacts = 4);
+                          int minimum_contacts = 4, std::vector<char>* load_bearing = nullptr);
 
 }  // namespace jam::core

@@ -24,6 +24,8 @@ struct Observation {
   StressInvariants invariants;  ///< of the symmetric part of stress [Pa]
   std::int64_t contacts = 0;    ///< pairs with positive overlap
   Coordination coordination;
+  /// Deviatoric invariant F_a of the load-bearing contacts' normals (fabric_anisotropy) [-].
+  double fabric_anisotropy = 0.0;
   double translational_energy = 0.0;  ///< [J], on-step velocities
   double rotational_energy = 0.0;     ///< [J]
   double elastic_energy = 0.0;        ///< springs, normal and tangential [J]

@@ -1,5 +1,6 @@
 #include "protocol/job_state_file.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -18,10 +19,17 @@ void visit_prefixed(State& state, const std::string& prefix, Visitor& v) {
 // The rows as one column per RowColumn under rows/NAME, each passed to v as a vector (stage as
 // int64): writing sees the rows' values, reading fills them. A file written before the names
 // were unified holds some columns under their former names; those are read from there.
+// Rows of a file of row format `format` lack the columns added since: those read as NaN.
 template <class Visitor>
-void visit_rows(std::vector<Row>& rows, Visitor& v) {
+void visit_rows(std::vector<Row>& rows, int format, Visitor& v) {
   visit_row_columns([&](const RowColumn& c, auto field) {
     using Member = std::remove_reference_t<decltype(field(rows.front()))>;
+    if (!column_in_format(c, format)) {
+      for (auto& row : rows) {
+        field(row) = std::numeric_limits<Member>::quiet_NaN();
+      }
+      return;
+    }
     using Value = StoredColumnType<Member>;
     std::vector<Value> column(rows.size());
     for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -81,7 +89,17 @@ void visit_job_state(JobState& s, Visitor& v) {
   auto row_count = static_cast<std::int64_t>(r.rows.size());
   v("result/row_count", row_count);
   r.rows.resize(static_cast<std::size_t>(row_count));
-  visit_rows(r.rows, v);
+  std::int64_t row_format = row_format_version;
+  bool has_row_format = true;
+  if constexpr (std::is_same_v<Visitor, FieldFileReader>) {
+    has_row_format = v.has("result/row_format");  // absent from files of row format 1
+  }
+  if (has_row_format) {
+    v("result/row_format", row_format);
+  } else {
+    row_format = 1;
+  }
+  visit_rows(r.rows, static_cast<int>(row_format), v);
 
   auto outcome_count = static_cast<std::int64_t>(r.outcomes.size());
   v("result/outcome_count", outcome_count);

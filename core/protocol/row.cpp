@@ -18,6 +18,7 @@ Row Row::of(const Observation& o, double young_modulus, std::int32_t stage) {
   r.coordination = o.coordination.mean;
   r.non_rattler_coordination = o.coordination.non_rattler;
   r.rattler_fraction = o.coordination.rattler_fraction;
+  r.fabric_anisotropy = o.fabric_anisotropy;
   r.kinetic_energy = o.kinetic_energy();
   r.unbalanced_force_ratio = o.unbalanced_force_ratio;
   r.friction = o.friction;

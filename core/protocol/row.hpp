@@ -26,6 +26,7 @@ struct Row {
   double coordination = 0.0;              ///< Z
   double non_rattler_coordination = 0.0;  ///< Z⁴
   double rattler_fraction = 0.0;
+  double fabric_anisotropy = 0.0;       ///< F_a of the load-bearing contacts' normals [-]
   double kinetic_energy = 0.0;          ///< [J]
   double unbalanced_force_ratio = 0.0;  ///< [-]
   double friction = 0.0;                ///< μ in force
@@ -35,15 +36,28 @@ struct Row {
   static Row of(const Observation& o, double young_modulus, std::int32_t stage);
 };
 
+/// The format of the rows this build writes, raised when a column is added:
+/// - 1: until 2026-12-20;
+/// - 2: adds fabric_anisotropy.
+inline constexpr int row_format_version = 2;
+
 /// What a column is: its name (the store's dataset, the CSV header, the job-state field), its
 /// unit ("1": dimensionless) and its meaning. checkpoint_name_before is the name job-state files
-/// used for it before the names were unified (read from old files only), or nullptr.
+/// used for it before the names were unified (read from old files only), or nullptr. since is the
+/// row format that added it: rows written in an earlier format do not have it, and read it as
+/// NaN (not recorded).
 struct RowColumn {
   const char* name;
   const char* unit;
   const char* meaning;
   const char* checkpoint_name_before = nullptr;
+  int since = 1;
 };
+
+/// Whether rows written in row format `format` hold column c.
+inline bool column_in_format(const RowColumn& c, int format) {
+  return c.since <= format;
+}
 
 /// The type a column of a Row member type is stored as in files: int64 for the integer
 /// columns (step, stage), double for the rest.
@@ -107,6 +121,12 @@ void visit_row_columns(Visitor&& v) {
   v(
       RowColumn{"rattler_fraction", "1", "fraction of grains that are rattlers"},
       [](auto& r) -> auto& { return r.rattler_fraction; });
+  v(
+      RowColumn{"fabric_anisotropy", "1",
+                "deviatoric fabric F_a = sqrt(3/2 a:a), a = 15/2 (phi - I/3), phi the mean n n of "
+                "contacts between load-bearing grains (0 without such contacts)",
+                nullptr, 2},
+      [](auto& r) -> auto& { return r.fabric_anisotropy; });
   v(
       RowColumn{"kinetic_energy", "J",
                 "kinetic energy of the fluctuating motion (translation + rotation)"},

@@ -8,6 +8,7 @@
 #include "integrate/leapfrog.hpp"
 #include "integrate/time_step.hpp"
 #include "observe/coordination.hpp"
+#include "observe/fabric.hpp"
 #include "observe/stress_invariants.hpp"
 
 namespace jam::core {
@@ -184,6 +185,20 @@ Observation Simulation::step_observed() {
   return observation;
 }
 
+std::vector<ContactRecord> Simulation::contacts() const {
+  Particles grains = particles_;
+  NeighborList list = neighbors_;
+  if (list.needs_rebuild(grains, cell_)) {
+    list.build(grains, cell_, false);
+  }
+  std::vector<ContactRecord> records;
+  ContactSums sums;
+  sums.records = &records;
+  compute_contact_forces(scene_, ForceLoopInput{cell_, material_, uniform_constants_, time_step_},
+                         grains, list, &sums);
+  return records;
+}
+
 template <bool Observe>
 void Simulation::advance(Observation* observation) {
   if (neighbors_.needs_rebuild(particles_, cell_)) {
@@ -212,7 +227,10 @@ void Simulation::advance(Observation* observation) {
     o.stress = sums.force_branch / o.volume;
     o.invariants = stress_invariants(o.stress);
     o.contacts = static_cast<std::int64_t>(sums.contacts.size());
-    o.coordination = coordination(particles_.size(), sums.contacts);
+    std::vector<char> load_bearing;
+    o.coordination = coordination(particles_.size(), sums.contacts, 4, &load_bearing);
+    o.fabric_anisotropy =
+        fabric_anisotropy(contact_fabric(sums.contacts, sums.normals, load_bearing));
     o.translational_energy = moved.translational_energy;
     o.rotational_energy = moved.rotational_energy;
     o.elastic_energy = sums.elastic_energy;

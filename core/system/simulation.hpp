@@ -9,6 +9,7 @@
 
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
+#include "contact/contact_record.hpp"
 #include "contact/scene.hpp"
 #include "health/blow_up.hpp"
 #include "health/health_monitor.hpp"
@@ -55,6 +56,11 @@ class Simulation {
   void run(std::int64_t steps);
   /// Advances by one step and returns the observables at its start; checks health.
   Observation step_observed();
+  /// The contacts of the current state with the forces the next step's evaluation gives them,
+  /// in the order step_observed sums them, without changing the simulation (a copy of the grains
+  /// and the list is evaluated; when a rebuild is due the copy is rebuilt without reordering, so
+  /// indices stay those of the storage order, and the step is that of the last build).
+  std::vector<ContactRecord> contacts() const;
 
   /// Sets the true strain rate ε̇ [1/s], compression positive, for the following steps.
   void set_strain_rate(const Eigen::Vector3d& strain_rate);

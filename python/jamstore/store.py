@@ -12,8 +12,11 @@ STATUS = {0: "pending", 1: "done", 2: "failed"}
 # The recorded columns in the engine's order (core/protocol/row.hpp, docs/store.md).
 COLUMN_ORDER = ["step", "stage", "time", "strain_1", "strain_2", "strain_3", "solid_fraction",
                 "stress_xx", "stress_yy", "stress_zz", "stress_xy", "stress_xz", "stress_yz", "p",
-                "q", "z", "z4", "rattler_fraction", "kinetic_energy", "unbalanced_force_ratio",
-                "friction"]
+                "q", "z", "z4", "rattler_fraction", "fabric_anisotropy", "kinetic_energy",
+                "unbalanced_force_ratio", "friction"]
+# Columns added after row format 1, with the format that added them: rows of an earlier format
+# (the rows group's attribute "format", 1 when absent) read them as NaN, as the engine does.
+COLUMN_SINCE = {"fabric_anisotropy": 2}
 
 
 class StoreError(Exception):
@@ -137,6 +140,13 @@ class Store:
                 data[name] = dataset[...]
                 units[name] = _text(dataset.attrs.get("unit", b""))
                 meaning[name] = _text(dataset.attrs.get("meaning", b""))
+            row_format = int(group["rows"].attrs.get("format", 1))
+            count = int(group["rows"].attrs.get("count", 0))
+            for name, since in COLUMN_SINCE.items():
+                if name not in data and row_format < since:
+                    data[name] = np.full(count, np.nan)
+                    units[name] = "1"
+                    meaning[name] = f"not recorded (added in row format {since})"
             outcomes = json.loads(_long_text(group, "outcomes") or "[]")
         order = [c for c in COLUMN_ORDER if c in data] + sorted(c for c in data
                                                                if c not in COLUMN_ORDER)

@@ -1,7 +1,7 @@
 #!/bin/bash
-# jamanalyze end to end on the tiny campaign: the exports of a specimen (.vtu, .box.vtu, .h5md,
-# .dump, .data; specimens.pvd for several), the figures as PNG, PDF and SVG, and a second
-# analysis into the same folder that removes what the first wrote (its manifest) and nothing
+# jamanalyze end to end on the tiny campaign: the exports of a specimen (.vtu, .box.vtu,
+# .contacts.vtu, .h5md, .dump, .contacts.dump, .data; specimens.pvd for several), the figures as
+# PNG, PDF and SVG, and a second analysis into the same folder that removes what the first wrote (its manifest) and nothing
 # else.
 # Usage: jamanalyze_test.sh JAMCAMPAIGN JAMANALYZE TINY_CAMPAIGN
 set -u
@@ -14,11 +14,11 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 "$jamcampaign" "$campaign" --store tiny.h5 > campaign.log 2>&1 || fail "the tiny campaign: $(tail -3 campaign.log)"
 
 "$jamanalyze" tiny.h5 --out out --export dense/0/dense --export dense/1/dense > first.log 2>&1 || fail "first analysis: $(tail -3 first.log)"
-for ext in vtu box.vtu h5md dump data; do
+for ext in vtu box.vtu contacts.vtu h5md dump contacts.dump data; do
   [ -s out/specimens/dense.0.dense.$ext ] || fail "no dense.0.dense.$ext"
 done
 [ -s out/specimens/specimens.pvd ] || fail "no specimens.pvd for two exports"
-grep -c '<DataSet' out/specimens/specimens.pvd | grep -qx 4 || fail "the collection does not list 2 specimens and 2 boxes"
+grep -c '<DataSet' out/specimens/specimens.pvd | grep -qx 6 || fail "the collection does not list 2 specimens, 2 boxes and 2 contact networks"
 if command -v gnuplot > /dev/null; then
   for ext in png pdf svg; do
     ls out/figures/*.$ext > /dev/null 2>&1 || fail "no figure as $ext: $(ls out/figures)"

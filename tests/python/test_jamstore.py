@@ -67,6 +67,48 @@ class JamstoreTest(unittest.TestCase):
         self.assertIn("csl_vs_loosest_jammed", report)
         self.assertEqual(report["campaign"]["name"], self.store.name)
 
+    def test_the_exported_contacts_give_the_recorded_stress(self):
+        # jamstore_test.sh exported dense/0/dense: its contacts' sum of f r^T over the volume is
+        # the Love stress. The last row observed the start of the job's last step, the specimen
+        # is the state after it: an equilibrium one step apart, equal to well within 1e-4 of p'.
+        rows = self.store.rows("dense", 0)
+        specimen = self.store.specimen("dense/0/dense")
+        path = os.path.join(ANALYSIS, "specimens", "dense.0.dense.contacts.dump")
+        with open(path) as f:
+            header = [next(f) for _ in range(9)]
+        self.assertEqual(header[8].split()[:6], ["ITEM:", "ENTRIES", "index", "id1", "id2", "fx"])
+        entries = np.loadtxt(path, skiprows=9, ndmin=2)
+        self.assertEqual(len(entries), int(header[3]))
+        force, branch = entries[:, 3:6], entries[:, 12:15]
+        stress = (force[:, :, None] * branch[:, None, :]).sum(axis=0) / np.prod(specimen.box)
+        with h5py.File(STORE, "r") as f:
+            young = f["sets/dense/00000/specimens/dense/material/young_modulus"][()]
+        last = rows.iloc[-1]
+        recorded = np.array([[last.stress_xx, last.stress_xy, last.stress_xz],
+                             [last.stress_xy, last.stress_yy, last.stress_yz],
+                             [last.stress_xz, last.stress_yz, last.stress_zz]])
+        self.assertLess(np.abs(0.5 * (stress + stress.T) / young - recorded).max(), 1e-4 * last.p)
+
+    def test_the_fabric_column_and_a_store_made_before_it(self):
+        rows = self.store.rows("dense", 0)
+        self.assertIn("fabric_anisotropy", rows.columns)
+        fabric, z4 = rows["fabric_anisotropy"], rows["z4"]
+        self.assertTrue(((fabric > 0) == (z4 > 0)).all())  # a load-bearing network has a fabric
+        self.assertTrue((fabric <= 7.5).all())
+        # A store of row format 1: no column, no format attribute; it reads as NaN.
+        old = os.path.join(os.path.dirname(os.path.abspath(STORE)), "format-1.h5")
+        with open(STORE, "rb") as source, open(old, "wb") as copy:
+            copy.write(source.read())
+        with h5py.File(old, "r+") as f:
+            group = f["sets/dense/00000/rows"]
+            del group["fabric_anisotropy"]
+            del group.attrs["format"]
+        before = jamstore.open(old).rows("dense", 0)
+        os.remove(old)
+        self.assertTrue(before["fabric_anisotropy"].isna().all())
+        self.assertTrue((before["p"] == rows["p"]).all())
+        self.assertEqual(list(before.columns), list(rows.columns))
+
     def test_errors_say_what_is_wrong(self):
         with self.assertRaisesRegex(jamstore.StoreError, "no set 'compresion'"):
             self.store.rows("compresion", 0)

@@ -4,6 +4,7 @@
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -350,6 +351,60 @@ TEST_F(StoreTest, AFlippedBitInARowDatasetIsAnErrorOnRead) {
   }
   const StoreReader reader(path_);
   EXPECT_THROW(reader.rows(reader.jobs()[2]), StoreError);
+}
+
+// Removes the fabric column of job 2's rows, and the group's format attribute when
+// as_format_1, as a store written before the column existed has them.
+void strip_fabric_column(const std::string& path, bool as_format_1) {
+  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open");
+  const Handle rows = open_group(file.get(), "/sets/dense/00000/rows", false);
+  ASSERT_GE(H5Ldelete(rows.get(), "fabric_anisotropy", H5P_DEFAULT), 0);
+  if (as_format_1) {
+    ASSERT_GE(H5Adelete(rows.get(), "format"), 0);
+  }
+}
+
+TEST_F(StoreTest, RowsOfAStoreMadeBeforeAColumnExistedReadItAsNaN) {
+  {
+    Store store(path_, *plan_);
+    store.write_done(plan_->jobs[2], *result_, {JobStatus::done, 0, 0.5, result_->steps, ""});
+  }
+  {
+    const StoreReader reader(path_);
+    const auto rows = reader.rows(reader.jobs()[2]);
+    ASSERT_FALSE(rows.empty());
+    bool load_bearing = false;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_EQ(rows[k].fabric_anisotropy, result_->rows[k].fabric_anisotropy);
+      // A load-bearing network has a fabric; none has 0.
+      EXPECT_EQ(rows[k].fabric_anisotropy > 0.0, rows[k].non_rattler_coordination > 0.0) << k;
+      load_bearing = load_bearing || rows[k].non_rattler_coordination > 0.0;
+    }
+    EXPECT_TRUE(load_bearing);
+  }
+  strip_fabric_column(path_, true);
+  const StoreReader reader(path_);
+  const auto rows = reader.rows(reader.jobs()[2]);
+  ASSERT_EQ(rows.size(), result_->rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_TRUE(std::isnan(rows[k].fabric_anisotropy));
+    EXPECT_EQ(rows[k].pressure, result_->rows[k].pressure);
+  }
+}
+
+TEST_F(StoreTest, RowsOfTheCurrentFormatMissingAColumnAreAnErrorNamingIt) {
+  {
+    Store store(path_, *plan_);
+    store.write_done(plan_->jobs[2], *result_, {JobStatus::done, 0, 0.5, result_->steps, ""});
+  }
+  strip_fabric_column(path_, false);
+  const StoreReader reader(path_);
+  try {
+    reader.rows(reader.jobs()[2]);
+    ADD_FAILURE() << "read rows of format 2 without fabric_anisotropy";
+  } catch (const StoreError& e) {
+    EXPECT_NE(std::string(e.what()).find("rows/fabric_anisotropy"), std::string::npos) << e.what();
+  }
 }
 
 std::string contents(const fs::path& path) {

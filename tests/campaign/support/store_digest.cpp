@@ -1,8 +1,11 @@
 /// @file
-/// store_digest STORE.h5: one line per job with a hash of its rows and of each saved specimen's
-/// every field, so that two stores can be compared bit for bit with diff (wall times and ranks,
-/// which legitimately differ, are left out).
+/// store_digest STORE.h5 [--row-format N]: one line per job with a hash of its rows and of each
+/// saved specimen's every field, so that two stores can be compared bit for bit with diff (wall
+/// times and ranks, which legitimately differ, are left out). --row-format N hashes only the
+/// columns rows of that format have, so that a store made before a column was added compares
+/// with one made after (core/protocol/row.hpp).
 
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -46,8 +49,11 @@ class Bytes {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: store_digest STORE.h5\n";
+  int row_format = jam::core::row_format_version;
+  if (argc == 4 && std::strcmp(argv[2], "--row-format") == 0) {
+    row_format = std::atoi(argv[3]);
+  } else if (argc != 2) {
+    std::cerr << "usage: store_digest STORE.h5 [--row-format N]\n";
     return 2;
   }
   try {
@@ -58,8 +64,11 @@ int main(int argc, char** argv) {
       if (job.status == jam::campaign::JobStatus::done) {
         Bytes rows;
         for (const auto& r : store.rows(job)) {
-          jam::core::visit_row_columns(
-              [&](const jam::core::RowColumn&, auto field) { rows.append(&field(r), 1); });
+          jam::core::visit_row_columns([&](const jam::core::RowColumn& c, auto field) {
+            if (jam::core::column_in_format(c, row_format)) {
+              rows.append(&field(r), 1);
+            }
+          });
         }
         std::cout << " rows " << store.rows(job).size() << " "
                   << jam::campaign::content_hash(rows.bytes()) << " steps " << job.steps;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <type_traits>
@@ -22,8 +23,10 @@ std::string scratch(const std::string& name) {
 // A job state as files were written before the row columns had one name everywhere and before
 // outcomes were enumerations: stress_0..5, pressure, deviatoric, coordination and
 // non_rattler_coordination, and an insertion's outcome "inserted 12 grains".
+// row_format > 0 writes result/row_format (absent from the files of that time).
 void write_file_of_the_former_names(const std::string& path,
-                                    const std::string& outcome = "inserted 12 grains") {
+                                    const std::string& outcome = "inserted 12 grains",
+                                    std::int64_t row_format = 0) {
   FieldFileWriter w;
   bool no = false, yes = true;
   std::int64_t stage = 2, steps_in_stage = 40, phase = 0, uphill = 3, rows = 2, one = 1, none = 0;
@@ -50,6 +53,9 @@ void write_file_of_the_former_names(const std::string& path,
   w("result/finished", no);
   w("result/steps", steps);
   w("result/row_count", rows);
+  if (row_format > 0) {
+    w("result/row_format", row_format);
+  }
   std::vector<std::int64_t> step = {0, 10}, stages = {1, 1};
   w("rows/step", step);
   w("rows/stage", stages);
@@ -101,13 +107,19 @@ TEST(JobStateFile, AFileOfTheFormerColumnAndOutcomeNamesStillReads) {
   EXPECT_EQ(r.stage, 1);
   // The former file lists the real columns in the schema's order: column c holds 100 + c.
   double expected = 100.0;
+  // It is of row format 1: the columns added since read as NaN (not recorded).
   visit_row_columns([&](const RowColumn& c, auto field) {
     if constexpr (std::is_same_v<std::remove_cvref_t<decltype(field(r))>, double>) {
-      EXPECT_EQ(field(r), expected) << c.name;
-      expected += 1.0;
+      if (column_in_format(c, 1)) {
+        EXPECT_EQ(field(r), expected) << c.name;
+        expected += 1.0;
+      } else {
+        EXPECT_TRUE(std::isnan(field(r))) << c.name;
+      }
     }
   });
   EXPECT_EQ(expected, 119.0);
+  EXPECT_TRUE(std::isnan(state.result.rows[0].fabric_anisotropy));
   ASSERT_EQ(state.result.outcomes.size(), 1u);
   EXPECT_EQ(state.result.outcomes[0].stage, StageKind::insert);
   EXPECT_EQ(state.result.outcomes[0].outcome, Outcome::inserted);
@@ -129,9 +141,12 @@ TEST(JobStateFile, WritesTheRowsUnderTheirOneNameAndReadsThemBack) {
   EXPECT_TRUE(file.has("rows/p"));
   EXPECT_TRUE(file.has("rows/stress_xy"));
   EXPECT_FALSE(file.has("rows/pressure"));
+  EXPECT_TRUE(file.has("rows/fabric_anisotropy"));
+  EXPECT_TRUE(file.has("result/row_format"));
   const JobState back = read_job_state_file(path);
   std::filesystem::remove(path);
   ASSERT_EQ(back.result.rows.size(), 1u);
+  EXPECT_EQ(back.result.rows[0].fabric_anisotropy, 0.0);
   EXPECT_EQ(back.result.rows[0].step, 7);
   EXPECT_EQ(back.result.rows[0].pressure, 0.25);
   EXPECT_EQ(back.result.rows[0].stress[3], -0.5);
@@ -140,6 +155,19 @@ TEST(JobStateFile, WritesTheRowsUnderTheirOneNameAndReadsThemBack) {
   EXPECT_EQ(back.result.outcomes[0].outcome, Outcome::stationary);
   EXPECT_EQ(back.result.outcomes[0].steps, 99);
   EXPECT_EQ(back.progress.shear.sample_strain, state.progress.shear.sample_strain);
+}
+
+TEST(JobStateFile, AFileOfTheCurrentRowFormatMissingAColumnIsAnError) {
+  // Only a file of an earlier row format may lack a column: this one says it is of format 2.
+  const std::string path = scratch("missing-column");
+  write_file_of_the_former_names(path, "inserted 12 grains", 2);
+  try {
+    read_job_state_file(path);
+    ADD_FAILURE() << "read a file of row format 2 without fabric_anisotropy";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fabric_anisotropy"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(JobStateFile, AnOutcomeThisBuildDoesNotKnowIsAnErrorNamingTheFileAndTheField) {

@@ -19,7 +19,7 @@ std::vector<std::string> column_names() {
 
 TEST(Row, EveryColumnHasOneNameAUnitAndAMeaning) {
   const std::vector<std::string> names = column_names();
-  EXPECT_EQ(names.size(), 21u);
+  EXPECT_EQ(names.size(), 22u);
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
   EXPECT_EQ(names.front(), "step");
   EXPECT_EQ(names.back(), "stage");
@@ -38,13 +38,30 @@ TEST(Row, TheColumnsReachEveryMemberOnce) {
   EXPECT_EQ(row.strain[2], 5.0);
   EXPECT_EQ(row.stress[5], 12.0);
   EXPECT_EQ(row.pressure, 13.0);
-  EXPECT_EQ(row.friction, 20.0);
-  EXPECT_EQ(row.stage, 21);
+  EXPECT_EQ(row.fabric_anisotropy, 18.0);
+  EXPECT_EQ(row.friction, 21.0);
+  EXPECT_EQ(row.stage, 22);
   const Row& constant = row;
   k = 0;
   visit_row_columns([&](const RowColumn& c, auto field) {
     EXPECT_EQ(static_cast<double>(field(constant)), static_cast<double>(++k)) << c.name;
   });
+}
+
+TEST(Row, EachColumnNamesTheRowFormatThatAddedIt) {
+  // Format 1's 21 columns, then fabric_anisotropy in format 2; none from a format to come.
+  int in_first = 0;
+  visit_row_columns([&](const RowColumn& c, auto) {
+    EXPECT_GE(c.since, 1) << c.name;
+    EXPECT_LE(c.since, row_format_version) << c.name;
+    EXPECT_TRUE(column_in_format(c, row_format_version)) << c.name;
+    in_first += column_in_format(c, 1) ? 1 : 0;
+    if (std::string(c.name) == "fabric_anisotropy") {
+      EXPECT_EQ(c.since, 2);
+    }
+  });
+  EXPECT_EQ(in_first, 21);
+  EXPECT_EQ(row_format_version, 2);
 }
 
 TEST(Row, TheFirstNonFiniteColumnIsNamed) {
