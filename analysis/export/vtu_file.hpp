@@ -35,7 +35,8 @@ void write_box_vtu(const std::string& path, const core::State& state);
 /// on the second grain) [N], normal (unit branch), overlap [m], sliding (1 at the Coulomb cap),
 /// id1 and id2 (the grains' ids). Field data: box, strain and TimeValue as write_vtu, and stress,
 /// the 3×3 Love stress of these contacts [Pa] (row-major, compression positive). Force chains in
-/// ParaView: Extract Surface then Tube (or a Line Width), coloured and sized by normal_force.
+/// ParaView: Cell Data to Point Data, Extract Surface, then Tube (or a Line Width), coloured and
+/// sized by normal_force (scripts/force-chains).
 /// Throws std::runtime_error naming path when the file cannot be written, and what
 /// exported_contacts throws.
 void write_contacts_vtu(const std::string& path, const core::State& state);

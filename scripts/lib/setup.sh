@@ -6,9 +6,10 @@ JAM_PACKAGES=(build-essential cmake pkg-config libeigen3-dev libcli11-dev nlohma
               slurm-wlm munge)
 # jamstore's (python/): numpy, h5py, pandas for the system Python.
 JAM_PYTHON_PACKAGES=(python3-h5py python3-pandas)
-# The readers the tests open the exports with (MDAnalysis, LAMMPS, ParaView) and the schema
-# checker; about 1.7 GB installed, 210 MB downloaded. Only scripts/test needs them.
-JAM_TEST_PACKAGES=("${JAM_PYTHON_PACKAGES[@]}" python3-mdanalysis lammps python3-paraview python3-jsonschema)
+# The readers the tests open the exports with (MDAnalysis, LAMMPS, ParaView), the schema
+# checker and Xvfb (scripts/force-chains draws without a display); about 1.7 GB installed,
+# 210 MB downloaded. Only scripts/test needs them.
+JAM_TEST_PACKAGES=("${JAM_PYTHON_PACKAGES[@]}" python3-mdanalysis lammps python3-paraview python3-jsonschema xvfb)
 
 # ensure_packages [EXTRA ...]: installs what is missing of JAM_PACKAGES and the extra packages.
 ensure_packages() {
