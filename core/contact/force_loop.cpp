@@ -12,12 +12,15 @@ namespace {
 
 using V = Triple<Lanes>;
 
-// Lane l of a vector of four, or the component of grain index[l].
-inline Lanes gather(const double* base, const std::int32_t* index, int component) {
+// Lane l of a vector of four, or the component of grain index[l]. Always inlined: left to its
+// heuristics, GCC 12 calls gather3 out of line once the observed loop holds more code (10 % of a
+// step, measured).
+[[gnu::always_inline]] inline Lanes gather(const double* base, const std::int32_t* index,
+                                           int component) {
   return Lanes{base[3 * index[0] + component], base[3 * index[1] + component],
                base[3 * index[2] + component], base[3 * index[3] + component]};
 }
-inline V gather3(const double* base, const std::int32_t* index) {
+[[gnu::always_inline]] inline V gather3(const double* base, const std::int32_t* index) {
   return {gather(base, index, 0), gather(base, index, 1), gather(base, index, 2)};
 }
 inline V broadcast3(const double* p) {
@@ -59,6 +62,11 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
   p.force.setZero();
   if constexpr (Friction) {
     p.torque.setZero();
+  }
+  if constexpr (Observe) {
+    if (sums->normals.size() < list.partner().size()) {
+      sums->normals.resize(list.partner().size());
+    }
   }
 
   // Rows are taken in blocks so that the pairs a block touches are still in cache for pass 2.
@@ -137,7 +145,8 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
       const Lanes normal_velocity = relative_velocity.dot(branch) * inverse_distance;
       const Lanes fn = normal_force<Damped>(overlap, -normal_velocity, c, no_tension);
       V contact_force = -fn * normal;  // on grain i
-      V spring_now, torque_on_i, torque_on_j, ft;
+      V spring_now, torque_on_i, torque_on_j;
+      V observed_tangential;  // f_t on i, kept for the observer only
       if constexpr (Friction) {
         const V wi = gather3(spin, i);
         const V wj = gather3(spin, j);
@@ -157,7 +166,10 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
           s.y[l] = stored[1];
           s.z[l] = stored[2];
         }
-        ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
+        const V ft = tangential_force<Damped>(s, normal, tangential_velocity, fn, friction, dt, c);
+        if constexpr (Observe) {
+          observed_tangential = ft;
+        }
         spring_now = s;
         contact_force += ft;
         const V normal_cross_ft = normal.cross(ft);
@@ -201,11 +213,12 @@ void pair_loop(const ForceLoopInput& in, Particles& p, NeighborList& list, Conta
             sums->elastic_energy += 0.5 * sl.squaredNorm() / c.tangential_stiffness[l];
           }
           sums->largest_overlap = std::max(sums->largest_overlap, overlap[l] / reach[l]);
-          sums->contacts.emplace_back(i[l], j[l]);
           const Eigen::Vector3d n_l(normal.x[l], normal.y[l], normal.z[l]);
-          sums->normals.push_back(n_l);
+          sums->normals[sums->contacts.size()] = n_l;
+          sums->contacts.emplace_back(i[l], j[l]);
           if (sums->records != nullptr) {
-            const Eigen::Vector3d ft_l(ft.x[l], ft.y[l], ft.z[l]);
+            const Eigen::Vector3d ft_l(observed_tangential.x[l], observed_tangential.y[l],
+                                       observed_tangential.z[l]);
             const double cap = friction * fn[l];
             // The slider scales f_t onto the cap, to within a few roundings.
             const bool sliding = Friction && cap > 0.0 && ft_l.norm() >= cap * (1.0 - 1e-12);

@@ -25,9 +25,18 @@ struct ContactSums {
   double elastic_energy = 0.0;   ///< Σ ½k_n·δ² + |f_te|²/(2k_t) [J]
   double largest_overlap = 0.0;  ///< max δ/(R_g+R_b) [-]
   std::vector<std::pair<std::int32_t, std::int32_t>> contacts;  ///< pairs with δ > 0
-  std::vector<Eigen::Vector3d> normals;  ///< unit normal n from g to b of each of contacts
+  /// Unit normal n from g to b of contact c at normals[c], c < contacts.size(); the entries
+  /// beyond are scratch (the loop sizes it to the list's pairs once, and writes in place).
+  std::vector<Eigen::Vector3d> normals;
   /// When not null, also receives every contact's forces, in the order of contacts.
   std::vector<ContactRecord>* records = nullptr;
+
+  /// Back to no contact, keeping the buffers (records is left as it is).
+  void clear() {
+    force_branch.setZero();
+    contact_force = elastic_energy = largest_overlap = 0.0;
+    contacts.clear();
+  }
 };
 
 /// Everything the pair loop reads besides the grains and the list.

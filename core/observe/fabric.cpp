@@ -7,16 +7,24 @@ namespace jam::core {
 Eigen::Matrix3d contact_fabric(const std::vector<std::pair<std::int32_t, std::int32_t>>& contacts,
                                const std::vector<Eigen::Vector3d>& normals,
                                const std::vector<char>& load_bearing) {
-  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
-  std::int64_t counted = 0;
+  // The six distinct sums, each contact weighted 1 or 0 (no branch on which grains bear load).
+  double xx = 0.0, yy = 0.0, zz = 0.0, xy = 0.0, xz = 0.0, yz = 0.0, counted = 0.0;
   for (std::size_t c = 0; c < contacts.size(); ++c) {
     const auto [g, b] = contacts[c];
-    if (load_bearing[static_cast<std::size_t>(g)] && load_bearing[static_cast<std::size_t>(b)]) {
-      sum += normals[c] * normals[c].transpose();
-      ++counted;
-    }
+    const double kept =
+        load_bearing[static_cast<std::size_t>(g)] & load_bearing[static_cast<std::size_t>(b)];
+    const Eigen::Vector3d& n = normals[c];
+    xx += kept * n[0] * n[0];
+    yy += kept * n[1] * n[1];
+    zz += kept * n[2] * n[2];
+    xy += kept * n[0] * n[1];
+    xz += kept * n[0] * n[2];
+    yz += kept * n[1] * n[2];
+    counted += kept;
   }
-  return counted > 0 ? Eigen::Matrix3d(sum / static_cast<double>(counted)) : sum;
+  Eigen::Matrix3d fabric;
+  fabric << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return counted > 0.0 ? Eigen::Matrix3d(fabric / counted) : Eigen::Matrix3d::Zero();
 }
 
 double fabric_anisotropy(const Eigen::Matrix3d& fabric) {

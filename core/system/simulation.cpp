@@ -210,7 +210,10 @@ void Simulation::advance(Observation* observation) {
   }
   PeriodicCell next = cell_;
   const Eigen::Vector3d stretch = next.advance(time_step_, neighbors_.minimum_side());
-  ContactSums sums;
+  ContactSums& sums = observed_sums_;
+  if constexpr (Observe) {
+    sums.clear();
+  }
   compute_contact_forces(scene_, ForceLoopInput{cell_, material_, uniform_constants_, time_step_},
                          particles_, neighbors_, Observe ? &sums : nullptr);
   const LeapfrogResult moved =
@@ -227,10 +230,9 @@ void Simulation::advance(Observation* observation) {
     o.stress = sums.force_branch / o.volume;
     o.invariants = stress_invariants(o.stress);
     o.contacts = static_cast<std::int64_t>(sums.contacts.size());
-    std::vector<char> load_bearing;
-    o.coordination = coordination(particles_.size(), sums.contacts, 4, &load_bearing);
+    o.coordination = coordination(particles_.size(), sums.contacts, 4, &load_bearing_);
     o.fabric_anisotropy =
-        fabric_anisotropy(contact_fabric(sums.contacts, sums.normals, load_bearing));
+        fabric_anisotropy(contact_fabric(sums.contacts, sums.normals, load_bearing_));
     o.translational_energy = moved.translational_energy;
     o.rotational_energy = moved.rotational_energy;
     o.elastic_energy = sums.elastic_energy;

@@ -10,6 +10,7 @@
 #include "cell/periodic_cell.hpp"
 #include "contact/contact_law.hpp"
 #include "contact/contact_record.hpp"
+#include "contact/force_loop.hpp"
 #include "contact/scene.hpp"
 #include "health/blow_up.hpp"
 #include "health/health_monitor.hpp"
@@ -112,6 +113,10 @@ class Simulation {
   // Reused at every rebuild, not part of the state: the touching pairs and the grains' blocks.
   std::vector<std::pair<std::int32_t, std::int32_t>> touching_;
   PackingTimeStepWork packing_work_;
+  // Reused at every observed step, not part of the state: the contacts and their normals, and
+  // which grains bear load (their buffers keep their capacity from one observation to the next).
+  ContactSums observed_sums_;
+  std::vector<char> load_bearing_;
   bool spatial_sort_ = true;
   HealthMonitor health_;
   std::int64_t step_ = 0;
