@@ -147,16 +147,17 @@ void figure_1(const CampaignAnalysis& a, Figures& f) {
       ", graph 1 nohead dt 2 lc rgb 'gray40'\nset arrow 2 from " + phi_j2 + ", graph 0 to " +
       phi_j2 +
       ", graph 1 nohead dt 2 lc rgb 'gray40'\n"
-      "plot 'data/fig1_a.dat' u 1:2 w p pt 7 ps 0.4 t '{/Symbol f}_0 = " +
-      fixed(t1->phi_0, 4) + "', '' u 1:5 w l lw 2 t '" + fit_title(t1->fit_z4) +
-      "', 'data/fig1_b.dat' u 1:2 w p pt 5 ps 0.4 t '{/Symbol f}_0 = " + fixed(t2->phi_0, 4) +
-      "', '' u 1:5 w l lw 2 t '" + fit_title(t2->fit_z4) +
+      "set key bottom right\n"
+      "plot 'data/fig1_a.dat' u 1:2 w p pt 7 ps 0.4 lc rgb 'dark-violet' t '{/Symbol f}_0 = " +
+      fixed(t1->phi_0, 4) + "', '' u 1:5 w l lw 2 lc rgb 'black' t '" + fit_title(t1->fit_z4) +
+      "', 'data/fig1_b.dat' u 1:2 w p pt 5 ps 0.4 lc rgb 'dark-orange' t '{/Symbol f}_0 = " +
+      fixed(t2->phi_0, 4) + "', '' u 1:5 w l lw 2 dt 2 lc rgb 'black' t '" + fit_title(t2->fit_z4) +
       "'\nunset logscale y\nset format y '%g'\nset yrange [*:*]\nset ylabel 'Z^4'\n"
       "set title 'coordination without rattlers'\n"
-      "plot 'data/fig1_a.dat' u 1:4 w p pt 7 ps 0.4 t '{/Symbol f}_0 = " +
+      "plot 'data/fig1_a.dat' u 1:4 w p pt 7 ps 0.4 lc rgb 'dark-violet' t '{/Symbol f}_0 = " +
       fixed(t1->phi_0, 4) +
-      "', 'data/fig1_b.dat' u 1:4 w p pt 5 ps 0.4 t '{/Symbol f}_0 = " + fixed(t2->phi_0, 4) +
-      "'\nunset multiplot\n";
+      "', 'data/fig1_b.dat' u 1:4 w p pt 5 ps 0.4 lc rgb 'dark-orange' t '{/Symbol f}_0 = " +
+      fixed(t2->phi_0, 4) + "'\nunset multiplot\n";
   f.scripts.emplace_back("fig1", terminal("fig1", 1400, 600) + preamble + body);
 }
 
@@ -218,15 +219,39 @@ void write_specimens(const CampaignAnalysis& a, const Figures& f) {
   }
 }
 
-// Fig. 2b and 4: the specimens between the jammed lines; Fig. 4 tells the loose ones apart.
-void figures_2b_and_4(const std::string& lines, Figures& f) {
+// Fig. 2b: the specimens of isotropic compression between the jammed lines; Fig. 4: the loose
+// (varying-friction) specimens among them. A specimen below p' = 1e-6 (unjammed) is drawn on the
+// axis as an open triangle, and counted in its key.
+void figures_2b_and_4(const CampaignAnalysis& a, const std::string& lines, Figures& f) {
+  std::size_t dense_below = 0, loose_below = 0;
+  for (const auto& s : a.specimens) {
+    const bool below = !(s.pressure >= 1e-6);
+    dense_below += below && s.role == campaign::JobRole::dense_specimen ? 1 : 0;
+    loose_below += below && s.role == campaign::JobRole::loose_specimen ? 1 : 0;
+  }
+  const auto below_item = [](const char* role, std::size_t count, const char* colour) {
+    return count == 0
+               ? std::string()
+               : ", '' u 1:(strcol(3) eq '" + std::string(role) +
+                     "' && $2 < 1e-6 ? 1.3e-6 : 1/0) w p pt 10 ps 1.2 lc rgb '" + colour + "' t '" +
+                     std::to_string(count) + " below 10^{-6} (unjammed), on the axis'";
+  };
   f.add("fig2b", std::string(pressure_axes) +
-                     "set title 'saved specimens between the jammed lines'\nplot " + lines +
-                     "'data/specimens.dat' u 1:2 w p pt 7 ps 0.8 t 'specimens'\n");
-  f.add("fig4", std::string(pressure_axes) + "set title 'all specimens'\nplot " + lines +
-                    "'data/specimens.dat' u 1:(strcol(3) eq 'loose_specimen' ? $2 : 1/0) w p "
-                    "pt 7 ps 0.8 t 'loose specimens', '' u 1:(strcol(3) eq 'loose_specimen' "
-                    "? 1/0 : $2) w p pt 5 ps 0.8 t 'other specimens'\n");
+                     "set title 'specimens prepared by isotropic compression, between the "
+                     "jammed lines'\nplot " +
+                     lines +
+                     "'data/specimens.dat' u 1:(strcol(3) eq 'dense_specimen' && $2 >= 1e-6 ? "
+                     "$2 : 1/0) w p pt 7 ps 0.8 lc rgb 'black' t 'isotropic compression'" +
+                     below_item("dense_specimen", dense_below, "black") + "\n");
+  f.add("fig4", std::string(pressure_axes) +
+                    "set title 'specimens in this study: loose (varying friction) among the "
+                    "jammed'\nplot " +
+                    lines +
+                    "'data/specimens.dat' u 1:(strcol(3) eq 'dense_specimen' && $2 >= 1e-6 ? $2 "
+                    ": 1/0) w p pt 7 ps 0.6 lc rgb 'gray50' t 'isotropic compression', '' u "
+                    "1:(strcol(3) eq 'loose_specimen' && $2 >= 1e-6 ? $2 : 1/0) w p pt 5 ps 0.9 "
+                    "lc rgb 'dark-green' t 'varying friction (loose)'" +
+                    below_item("loose_specimen", loose_below, "dark-green") + "\n");
 }
 
 // Fig. 3a: p' against μ_0, one series per φ_0l.
@@ -273,37 +298,46 @@ void figure_3b(const CampaignAnalysis& a, const std::string& lines, Figures& f) 
                      "'unloading 2', 'data/specimens.dat' u 1:2 w p pt 7 ps 0.8 t 'specimens'\n");
 }
 
-// The shear test Fig. 5 shows: a steady one, b nearest 0.5.
-const CriticalState* shear_example(const CampaignAnalysis& a) {
-  const CriticalState* example = nullptr;
-  for (const auto& s : a.critical_states) {
-    const bool better = !example || (s.steady.status == SteadyStateStatus::steady &&
-                                     (example->steady.status != SteadyStateStatus::steady ||
-                                      std::abs(s.b - 0.5) < std::abs(example->b - 0.5)));
-    if (better) {
-      example = &s;
-    }
-  }
-  return example;
-}
+// Fig. 5: the stress components, p' and q of every isochoric test against ε_1, a panel each (at
+// most kFigure5Panels, spread evenly over the tests when there are more; the fabric figure has
+// every test's q/p').
+constexpr std::size_t kFigure5Panels = 12;
 
-// Fig. 5: the stress components of one isochoric test against ε_1.
-void figure_5(const CriticalState& example, Figures& f) {
+void figure_5(const CampaignAnalysis& a, Figures& f) {
+  const std::size_t n = a.critical_states.size();
+  const std::size_t panels = std::min(n, kFigure5Panels);
+  const std::size_t columns = std::min<std::size_t>(panels, 3);
+  const std::size_t rows = (panels + columns - 1) / columns;
   auto out = data_file(f.data("fig5.dat"));
-  out << "# eps1 sxx syy szz p q\n";
-  for (std::size_t k = 0; k < example.axial_strain.size(); ++k) {
-    const auto& s = example.stress[k];
-    out << example.axial_strain[k] << ' ' << s[0] << ' ' << s[1] << ' ' << s[2] << ' '
-        << example.pressure_series[k] << ' ' << example.deviatoric_series[k] << '\n';
+  out << "# one block per shear test drawn (gnuplot index): eps1 sxx syy szz p q\n";
+  std::string body = "set multiplot layout " + std::to_string(rows) + "," +
+                     std::to_string(columns) + " title 'isochoric shear" +
+                     (panels < n ? " (" + std::to_string(panels) + " of " + std::to_string(n) +
+                                       " tests; fabric.png shows every q/p\\')"
+                                 : std::string(", every test")) +
+                     "'\nset xlabel '{/Symbol e}_1'\nset ylabel 'stress / E'\n"
+                     "set key top left font ',8' samplen 2\n";
+  for (std::size_t k = 0; k < panels; ++k) {
+    const CriticalState& s = a.critical_states[panels == n ? k : k * (n - 1) / (panels - 1)];
+    for (std::size_t r = 0; r < s.axial_strain.size(); ++r) {
+      const auto& stress = s.stress[r];
+      out << s.axial_strain[r] << ' ' << stress[0] << ' ' << stress[1] << ' ' << stress[2] << ' '
+          << s.pressure_series[r] << ' ' << s.deviatoric_series[r] << '\n';
+    }
+    out << "\n\n";
+    const std::string block = "'data/fig5.dat' index " + std::to_string(k);
+    body += "set title '" + plain_text(s.label.set) + " " + std::to_string(s.label.set_index) +
+            ": b = " + fixed(s.b, 2) + ", {/Symbol f} = " + fixed(s.phi, 4) + "' font ',10'\n" +
+            (k == 1 ? "unset key\n" : "") + "plot " + block +
+            " u 1:2 w l lw 2 lc rgb 'dark-violet' t '{/Symbol s}_{11}', " + block +
+            " u 1:3 w l lw 2 lc rgb 'dark-green' t '{/Symbol s}_{22}', " + block +
+            " u 1:4 w l lw 2 lc rgb 'dark-orange' t '{/Symbol s}_{33}', " + block +
+            " u 1:5 w l lw 2 dt 2 lc rgb 'black' t \"p'\", " + block +
+            " u 1:6 w l lw 2 lc rgb 'black' t 'q'\n";
   }
-  f.add("fig5", "set title 'isochoric shear, b = " + fixed(example.b, 2) +
-                    ", {/Symbol f} = " + fixed(example.phi, 4) + " (" +
-                    plain_text(example.label.set) + " " + std::to_string(example.label.set_index) +
-                    ")'\n"
-                    "set xlabel 'axial strain {/Symbol e}_1'\nset ylabel 'stress / E'\n"
-                    "plot 'data/fig5.dat' u 1:2 w l lw 2 t '{/Symbol s}_{11}', '' u 1:3 w l lw 2 "
-                    "t '{/Symbol s}_{22}', '' u 1:4 w l lw 2 t '{/Symbol s}_{33}', '' u 1:5 w l "
-                    "lw 2 dt 2 t \"p'\", '' u 1:6 w l lw 2 dt 3 t 'q'\n");
+  body += "unset multiplot\n";
+  f.scripts.emplace_back(
+      "fig5", terminal("fig5", 1200, static_cast<int>(70 + 330 * rows)) + preamble + body);
 }
 
 // Whether a shear test's rows hold its fabric (rows of format 1 do not).
@@ -488,19 +522,23 @@ void figure_7(const CampaignAnalysis& a, Figures& f) {
     out << "\n\n";
   }
   const std::string paper_angle = fixed(paper::friction_angle_deg, 0) + "°";
-  f.add("fig7", "set title 'critical states in the octahedral plane (MC: " +
-                    fixed(a.friction_angle.degrees, 1) + "°; paper about " + paper_angle +
-                    ")'\n"
-                    "set size square\nset key outside right top\n"
-                    "set xlabel '(σ_2 − σ_3)/(√2 p)'\n"
-                    "set ylabel '(2σ_1 − σ_2 − σ_3)/(√6 p)'\nset xrange [-0.8:0.8]\n"
-                    "set yrange [-0.8:0.8]\n"
-                    "plot 'data/fig7_envelopes.dat' index 0 w l lw 2 t 'Mohr–Coulomb', '' "
-                    "index 1 w l lw 2 t 'Lade–Duncan', '' index 2 w l lw 2 t 'Matsuoka–Nakai', "
-                    "'' index 3 w l lw 1 dt 2 lc rgb 'gray40' t 'paper: Mohr–Coulomb, " +
-                    paper_angle +
-                    "', 'data/fig7_points.dat' w p pt 7 ps 1.2 lc rgb 'black' t 'critical "
-                    "states'\n");
+  f.scripts.emplace_back("fig7",
+                         terminal("fig7", 800, 900) + preamble +
+                             "set title 'critical states in the octahedral plane (MC: " +
+                             fixed(a.friction_angle.degrees, 1) + "°; paper about " + paper_angle +
+                             ")'\n"
+                             "set size square\nset key outside below center maxrows 2 font ',10'\n"
+                             "set xlabel '(σ_2 − σ_3)/(√2 p)'\n"
+                             "set ylabel '(2σ_1 − σ_2 − σ_3)/(√6 p)'\nset xrange [-0.8:0.8]\n"
+                             "set yrange [-0.8:0.8]\n"
+                             "plot 'data/fig7_envelopes.dat' index 0 w l lw 4 lc rgb '#b0a0e0' t "
+                             "'Mohr–Coulomb (fit)', '' index 1 w l lw 2 lc rgb 'dark-green' t "
+                             "'Lade–Duncan', '' index 2 w l lw 2 lc rgb 'dark-orange' t "
+                             "'Matsuoka–Nakai', '' index 3 w l lw 2 dt 2 lc rgb 'black' t 'paper: "
+                             "Mohr–Coulomb, " +
+                             paper_angle +
+                             "', 'data/fig7_points.dat' w p pt 7 ps 1.2 lc rgb 'red' t 'critical "
+                             "states'\n");
 }
 
 // Writes the scripts and runs gnuplot on each in every format; returns the PNGs made.
@@ -553,13 +591,12 @@ std::vector<std::string> write_figures(const CampaignAnalysis& a, const fs::path
   const std::string lines = jammed_lines(a, f);
   write_specimens(a, f);
   draw(!a.specimens.empty(), "figures 2b, 4: no saved specimen in the store",
-       [&] { figures_2b_and_4(lines, f); });
+       [&] { figures_2b_and_4(a, lines, f); });
   draw(!a.friction.empty(), "figure 3a: no varying-friction job in the store",
        [&] { figure_3a(a, f); });
   draw(!a.unloading.empty(), "figure 3b: no expansion (unloading) in the store",
        [&] { figure_3b(a, lines, f); });
-  const CriticalState* example = shear_example(a);
-  draw(example != nullptr, "figure 5: no shear test in the store", [&] { figure_5(*example, f); });
+  draw(!a.critical_states.empty(), "figure 5: no shear test in the store", [&] { figure_5(a, f); });
   draw(!a.critical_states.empty(), "figure 6: no shear test in the store", [&] { figure_6(a, f); });
   draw(std::ranges::any_of(a.critical_states, fabric_recorded),
        a.critical_states.empty()
