@@ -271,7 +271,18 @@ void add_critical_state(CampaignAnalysis& a, const campaign::StoreReader& store,
     state.deviatoric = state.steady.deviatoric.mean;
     state.principal = principal_of(mean);
     if (fabric_recorded) {
-      state.fabric = state.steady.means.at("fabric_anisotropy");
+      // Over the window's rows with a load-bearing network (F_a > 0): a row without one has no
+      // fabric to average, and counting it as 0 would read as an isotropic network.
+      double sum = 0.0;
+      int with_network = 0;
+      for (std::size_t r = state.steady.first_sample;
+           r < state.steady.first_sample + state.steady.samples; ++r) {
+        if (state.fabric_series[r] > 0.0) {
+          sum += state.fabric_series[r];
+          ++with_network;
+        }
+      }
+      state.fabric = with_network > 0 ? sum / with_network : 0.0;
     }
   } else {
     state.phi = stage_rows.back().solid_fraction;

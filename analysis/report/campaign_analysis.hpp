@@ -96,7 +96,8 @@ struct CriticalState {
   std::vector<double> pressure_series, deviatoric_series;
   /// F_a per row (core/observe/fabric.hpp); NaN where not recorded (rows of format 1).
   std::vector<double> fabric_series;
-  /// F_a over the steady or liquefied window, else at the last row; NaN when not recorded.
+  /// F_a over the steady or liquefied window's rows with a load-bearing network (0 if none has
+  /// one), else at the last row; NaN when not recorded.
   double fabric = std::numeric_limits<double>::quiet_NaN();
 };
 
