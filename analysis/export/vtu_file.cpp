@@ -55,6 +55,31 @@ const char* vtk_header =
     "header_type=\"UInt64\">\n"
     "  <UnstructuredGrid>\n";
 
+// The field data of a specimen's time and cell: box (the current sides), strain and TimeValue.
+void add_specimen_fields(std::ostream& out, AppendedArrays& arrays, const Eigen::Vector3d& lengths,
+                         const core::State& state) {
+  const double time = state.time;
+  arrays.add(out, "Float64", "box", lengths.data(), 1, 3, true);
+  arrays.add(out, "Float64", "strain", state.strain.data(), 1, 3, true);
+  arrays.add(out, "Float64", "TimeValue", &time, 1, 1, true);
+}
+
+// A piece's points and cells after its data arrays, then the appended block and the file's end.
+void finish_piece(std::ostream& out, AppendedArrays& arrays, const double* points,
+                  Eigen::Index point_count, const std::int64_t* connectivity,
+                  const std::int64_t* offsets, const std::uint8_t* types, Eigen::Index cells) {
+  out << "      <Points>\n";
+  arrays.add(out, "Float64", "position", points, point_count, 3, false);
+  out << "      </Points>\n      <Cells>\n";
+  arrays.add(out, "Int64", "connectivity", connectivity, cells > 0 ? offsets[cells - 1] : 0, 1,
+             false);
+  arrays.add(out, "Int64", "offsets", offsets, cells, 1, false);
+  arrays.add(out, "UInt8", "types", types, cells, 1, false);
+  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+  arrays.write(out);
+  out << "</VTKFile>\n";
+}
+
 }  // namespace
 
 void write_vtu(const std::string& path, const core::State& state) {
@@ -66,14 +91,11 @@ void write_vtu(const std::string& path, const core::State& state) {
     offsets[i] = static_cast<std::int64_t>(i) + 1;
   }
   const std::vector<std::uint8_t> vertex_types(connectivity.size(), 1);  // VTK_VERTEX
-  const double time = state.time;
 
   write_text_file_atomically(path, [&](std::ostream& out) {
     AppendedArrays arrays;
     out << vtk_header << "    <FieldData>\n";
-    arrays.add(out, "Float64", "box", grains.lengths.data(), 1, 3, true);
-    arrays.add(out, "Float64", "strain", state.strain.data(), 1, 3, true);
-    arrays.add(out, "Float64", "TimeValue", &time, 1, 1, true);
+    add_specimen_fields(out, arrays, grains.lengths, state);
     out << "    </FieldData>\n"
         << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
         << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
@@ -82,15 +104,9 @@ void write_vtu(const std::string& path, const core::State& state) {
     arrays.add(out, "Float64", "spin", state.spin.data(), n, 3, false);
     arrays.add(out, "Int64", "id", state.id.data(), n, 1, false);
     arrays.add(out, "Int32", "coordination", grains.coordination.data(), n, 1, false);
-    out << "      </PointData>\n      <Points>\n";
-    arrays.add(out, "Float64", "position", grains.position.data(), n, 3, false);
-    out << "      </Points>\n      <Cells>\n";
-    arrays.add(out, "Int64", "connectivity", connectivity.data(), n, 1, false);
-    arrays.add(out, "Int64", "offsets", offsets.data(), n, 1, false);
-    arrays.add(out, "UInt8", "types", vertex_types.data(), n, 1, false);
-    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
-    arrays.write(out);
-    out << "</VTKFile>\n";
+    out << "      </PointData>\n";
+    finish_piece(out, arrays, grains.position.data(), n, connectivity.data(), offsets.data(),
+                 vertex_types.data(), n);
   });
 }
 
@@ -124,14 +140,11 @@ void write_contacts_vtu(const std::string& path, const core::State& state) {
   const core::PeriodicCell cell(state.reference_lengths, state.strain);
   const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> stress =
       contact_stress(contacts, cell.volume());
-  const double time = state.time;
 
   write_text_file_atomically(path, [&](std::ostream& out) {
     AppendedArrays arrays;
     out << vtk_header << "    <FieldData>\n";
-    arrays.add(out, "Float64", "box", grains.lengths.data(), 1, 3, true);
-    arrays.add(out, "Float64", "strain", state.strain.data(), 1, 3, true);
-    arrays.add(out, "Float64", "TimeValue", &time, 1, 1, true);
+    add_specimen_fields(out, arrays, grains.lengths, state);
     arrays.add(out, "Float64", "stress", stress.data(), 1, 9, true);
     out << "    </FieldData>\n"
         << "    <Piece NumberOfPoints=\"" << 2 * m << "\" NumberOfCells=\"" << m << "\">\n"
@@ -144,15 +157,9 @@ void write_contacts_vtu(const std::string& path, const core::State& state) {
     arrays.add(out, "UInt8", "sliding", sliding.data(), m, 1, false);
     arrays.add(out, "Int64", "id1", id1.data(), m, 1, false);
     arrays.add(out, "Int64", "id2", id2.data(), m, 1, false);
-    out << "      </CellData>\n      <Points>\n";
-    arrays.add(out, "Float64", "position", ends.data(), 2 * m, 3, false);
-    out << "      </Points>\n      <Cells>\n";
-    arrays.add(out, "Int64", "connectivity", connectivity.data(), 2 * m, 1, false);
-    arrays.add(out, "Int64", "offsets", offsets.data(), m, 1, false);
-    arrays.add(out, "UInt8", "types", line_types.data(), m, 1, false);
-    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
-    arrays.write(out);
-    out << "</VTKFile>\n";
+    out << "      </CellData>\n";
+    finish_piece(out, arrays, ends.data(), 2 * m, connectivity.data(), offsets.data(),
+                 line_types.data(), m);
   });
 }
 
@@ -171,16 +178,8 @@ void write_box_vtu(const std::string& path, const core::State& state) {
     AppendedArrays arrays;
     out << vtk_header << "    <FieldData>\n";
     arrays.add(out, "Float64", "box", lengths.data(), 1, 3, true);
-    out << "    </FieldData>\n    <Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n"
-        << "      <Points>\n";
-    arrays.add(out, "Float64", "position", corners.data(), 8, 3, false);
-    out << "      </Points>\n      <Cells>\n";
-    arrays.add(out, "Int64", "connectivity", connectivity, 8, 1, false);
-    arrays.add(out, "Int64", "offsets", offsets, 1, 1, false);
-    arrays.add(out, "UInt8", "types", types, 1, 1, false);
-    out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
-    arrays.write(out);
-    out << "</VTKFile>\n";
+    out << "    </FieldData>\n    <Piece NumberOfPoints=\"8\" NumberOfCells=\"1\">\n";
+    finish_piece(out, arrays, corners.data(), 8, connectivity, offsets, types, 1);
   });
 }
 

@@ -105,21 +105,6 @@ TEST(export_contacts, TheDumpLocalReadsBackToTheRecordedStress) {
   EXPECT_LE((sum / lengths.prod() - o.stress).norm(), 1e-13 * o.stress.norm());
 }
 
-// Values of the appended DataArray name of a .vtu (a UInt64 byte count, then the values).
-template <class Value>
-std::vector<Value> data_array(const std::string& text, const std::string& name) {
-  const std::size_t at = text.find("Name=\"" + name + "\"");
-  EXPECT_NE(at, std::string::npos) << name;
-  const std::size_t key = text.find("offset=\"", at) + 8;
-  const std::size_t offset = std::stoul(text.substr(key, text.find('"', key) - key));
-  const std::size_t block = text.find('_', text.find("<AppendedData encoding=\"raw\">")) + 1;
-  std::uint64_t bytes = 0;
-  std::memcpy(&bytes, text.data() + block + offset, sizeof bytes);
-  std::vector<Value> out(bytes / sizeof(Value));
-  std::memcpy(out.data(), text.data() + block + offset + sizeof bytes, bytes);
-  return out;
-}
-
 TEST(export_contacts, TheLinesRunFromTheFirstCentreToItsPartnersImage) {
   const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
   const core::State& s = specimen.state;
@@ -129,12 +114,12 @@ TEST(export_contacts, TheLinesRunFromTheFirstCentreToItsPartnersImage) {
   const std::string text = test::read_text(path);
   EXPECT_NE(text.find("NumberOfPoints=\"8\" NumberOfCells=\"4\""), std::string::npos);
   const std::vector<core::ContactRecord> contacts = exported_contacts(s);
-  const auto ends = data_array<double>(text, "position");
-  const auto normal_force = data_array<double>(text, "normal_force");
-  const auto force = data_array<double>(text, "force");
-  const auto types = data_array<std::uint8_t>(text, "types");
-  const auto id1 = data_array<std::int64_t>(text, "id1");
-  const auto stress = data_array<double>(text, "stress");
+  const auto ends = test::data_array<double>(text, "position");
+  const auto normal_force = test::data_array<double>(text, "normal_force");
+  const auto force = test::data_array<double>(text, "force");
+  const auto types = test::data_array<std::uint8_t>(text, "types");
+  const auto id1 = test::data_array<std::int64_t>(text, "id1");
+  const auto stress = test::data_array<double>(text, "stress");
   ASSERT_EQ(ends.size(), 24u);
   ASSERT_EQ(normal_force.size(), 4u);
   EXPECT_EQ(types, std::vector<std::uint8_t>(4, 3));  // VTK_LINE

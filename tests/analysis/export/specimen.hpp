@@ -1,11 +1,14 @@
 #pragma once
 /// @file
 /// Shared by the export tests: a hand-built specimen whose contacts are known, a scratch folder,
-/// and readers of whole files.
+/// and readers of whole files and of a .vtu's appended arrays.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 #include <Eigen/Core>
+
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -90,6 +93,40 @@ class ScratchFolder {
  private:
   std::filesystem::path path_;
 };
+
+/// Value of attribute in the first tag that holds marker.
+inline std::string attribute(const std::string& text, const std::string& marker,
+                             const std::string& name) {
+  const std::size_t at = text.find(marker);
+  EXPECT_NE(at, std::string::npos) << marker;
+  const std::size_t tag = text.rfind('<', at);
+  const std::size_t end = text.find('>', at);
+  const std::string element = text.substr(tag, end - tag);
+  const std::string key = " " + name + "=\"";
+  const std::size_t value = element.find(key);
+  EXPECT_NE(value, std::string::npos) << name << " in " << element;
+  const std::size_t first = value + key.size();
+  return element.substr(first, element.find('"', first) - first);
+}
+
+/// Values of the DataArray of the given name: its offset into the raw appended block, where a
+/// UInt64 byte count precedes the values.
+template <class Value>
+inline std::vector<Value> data_array(const std::string& text, const std::string& name) {
+  const std::string marker = "Name=\"" + name + "\"";
+  const std::size_t at = text.find(marker);
+  EXPECT_NE(at, std::string::npos) << name;
+  EXPECT_EQ(text.find(marker, at + 1), std::string::npos) << name << " twice";
+  EXPECT_EQ(attribute(text, marker, "format"), "appended") << name;
+  const std::size_t offset = std::stoul(attribute(text, marker, "offset"));
+  const std::size_t block = text.find('_', text.find("<AppendedData encoding=\"raw\">")) + 1;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, text.data() + block + offset, sizeof bytes);
+  EXPECT_EQ(bytes % sizeof(Value), 0u) << name;
+  std::vector<Value> out(bytes / sizeof(Value));
+  std::memcpy(out.data(), text.data() + block + offset + sizeof bytes, bytes);
+  return out;
+}
 
 /// Whole contents of a text file.
 inline std::string read_text(const std::string& path) {

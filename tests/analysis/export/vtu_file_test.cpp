@@ -20,39 +20,6 @@
 namespace jam::analysis {
 namespace {
 
-// Value of attribute in the first tag that holds marker.
-std::string attribute(const std::string& text, const std::string& marker, const std::string& name) {
-  const std::size_t at = text.find(marker);
-  EXPECT_NE(at, std::string::npos) << marker;
-  const std::size_t tag = text.rfind('<', at);
-  const std::size_t end = text.find('>', at);
-  const std::string element = text.substr(tag, end - tag);
-  const std::string key = " " + name + "=\"";
-  const std::size_t value = element.find(key);
-  EXPECT_NE(value, std::string::npos) << name << " in " << element;
-  const std::size_t first = value + key.size();
-  return element.substr(first, element.find('"', first) - first);
-}
-
-// Values of the DataArray of the given name: its offset into the raw appended block, where a
-// UInt64 byte count precedes the values.
-template <class Value>
-std::vector<Value> data_array(const std::string& text, const std::string& name) {
-  const std::string marker = "Name=\"" + name + "\"";
-  const std::size_t at = text.find(marker);
-  EXPECT_NE(at, std::string::npos) << name;
-  EXPECT_EQ(text.find(marker, at + 1), std::string::npos) << name << " twice";
-  EXPECT_EQ(attribute(text, marker, "format"), "appended") << name;
-  const std::size_t offset = std::stoul(attribute(text, marker, "offset"));
-  const std::size_t block = text.find('_', text.find("<AppendedData encoding=\"raw\">")) + 1;
-  std::uint64_t bytes = 0;
-  std::memcpy(&bytes, text.data() + block + offset, sizeof bytes);
-  EXPECT_EQ(bytes % sizeof(Value), 0u) << name;
-  std::vector<Value> out(bytes / sizeof(Value));
-  std::memcpy(out.data(), text.data() + block + offset + sizeof bytes, bytes);
-  return out;
-}
-
 TEST(export_vtu_file, GrainsArraysAndBoxReadBackExactly) {
   const test::HandBuiltSpecimen specimen = test::hand_built_specimen();
   const core::State& s = specimen.state;
@@ -63,21 +30,21 @@ TEST(export_vtu_file, GrainsArraysAndBoxReadBackExactly) {
   const std::string text = test::read_text(path);
 
   EXPECT_EQ(text.rfind("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\"", 0), 0u);
-  EXPECT_EQ(attribute(text, "<VTKFile", "header_type"), "UInt64");
-  EXPECT_EQ(attribute(text, "<Piece", "NumberOfPoints"), "8");
-  EXPECT_EQ(attribute(text, "<Piece", "NumberOfCells"), "8");
-  EXPECT_EQ(data_array<double>(text, "box"),
+  EXPECT_EQ(test::attribute(text, "<VTKFile", "header_type"), "UInt64");
+  EXPECT_EQ(test::attribute(text, "<Piece", "NumberOfPoints"), "8");
+  EXPECT_EQ(test::attribute(text, "<Piece", "NumberOfCells"), "8");
+  EXPECT_EQ(test::data_array<double>(text, "box"),
             (std::vector<double>{specimen.lengths[0], specimen.lengths[1], specimen.lengths[2]}));
-  EXPECT_EQ(attribute(text, "Name=\"box\"", "NumberOfComponents"), "3");
-  EXPECT_EQ(data_array<double>(text, "strain"), (std::vector<double>{0.01, -0.02, 0.03}));
-  EXPECT_EQ(data_array<double>(text, "TimeValue"), std::vector<double>{5.5e-3});
+  EXPECT_EQ(test::attribute(text, "Name=\"box\"", "NumberOfComponents"), "3");
+  EXPECT_EQ(test::data_array<double>(text, "strain"), (std::vector<double>{0.01, -0.02, 0.03}));
+  EXPECT_EQ(test::data_array<double>(text, "TimeValue"), std::vector<double>{5.5e-3});
 
-  const auto position = data_array<double>(text, "position");
-  const auto radius = data_array<double>(text, "radius");
-  const auto velocity = data_array<double>(text, "velocity");
-  const auto spin = data_array<double>(text, "spin");
-  const auto id = data_array<std::int64_t>(text, "id");
-  const auto coordination = data_array<std::int32_t>(text, "coordination");
+  const auto position = test::data_array<double>(text, "position");
+  const auto radius = test::data_array<double>(text, "radius");
+  const auto velocity = test::data_array<double>(text, "velocity");
+  const auto spin = test::data_array<double>(text, "spin");
+  const auto id = test::data_array<std::int64_t>(text, "id");
+  const auto coordination = test::data_array<std::int32_t>(text, "coordination");
   ASSERT_EQ(position.size(), 24u);
   ASSERT_EQ(velocity.size(), 24u);
   ASSERT_EQ(spin.size(), 24u);
@@ -97,11 +64,11 @@ TEST(export_vtu_file, GrainsArraysAndBoxReadBackExactly) {
     }
   }
   EXPECT_NEAR(position[3 * 6 + 2], 0.03e-3, 1e-15);  // grain 6 wrapped across the z face
-  EXPECT_EQ(data_array<std::int64_t>(text, "connectivity"),
+  EXPECT_EQ(test::data_array<std::int64_t>(text, "connectivity"),
             (std::vector<std::int64_t>{0, 1, 2, 3, 4, 5, 6, 7}));
-  EXPECT_EQ(data_array<std::int64_t>(text, "offsets"),
+  EXPECT_EQ(test::data_array<std::int64_t>(text, "offsets"),
             (std::vector<std::int64_t>{1, 2, 3, 4, 5, 6, 7, 8}));
-  EXPECT_EQ(data_array<std::uint8_t>(text, "types"),
+  EXPECT_EQ(test::data_array<std::uint8_t>(text, "types"),
             std::vector<std::uint8_t>(8, 1));  // VTK_VERTEX
 }
 
@@ -128,10 +95,10 @@ TEST(export_vtu_file, TheBoxIsOneHexahedronOnTheCellsCorners) {
   const std::string path = folder.file("specimen.box.vtu");
   write_box_vtu(path, specimen.state);
   const std::string text = test::read_text(path);
-  EXPECT_EQ(attribute(text, "<Piece", "NumberOfPoints"), "8");
-  EXPECT_EQ(attribute(text, "<Piece", "NumberOfCells"), "1");
-  EXPECT_EQ(data_array<std::uint8_t>(text, "types"), std::vector<std::uint8_t>{12});
-  const auto corners = data_array<double>(text, "position");
+  EXPECT_EQ(test::attribute(text, "<Piece", "NumberOfPoints"), "8");
+  EXPECT_EQ(test::attribute(text, "<Piece", "NumberOfCells"), "1");
+  EXPECT_EQ(test::data_array<std::uint8_t>(text, "types"), std::vector<std::uint8_t>{12});
+  const auto corners = test::data_array<double>(text, "position");
   ASSERT_EQ(corners.size(), 24u);
   for (int a = 0; a < 3; ++a) {  // each coordinate is 0 or L_a, four corners each
     int low = 0, high = 0;
